@@ -1,0 +1,18 @@
+#include "cli/commands.h"
+
+namespace blaberus::cli {
+namespace {
+int g_exit = 0;
+}
+
+int exit_code() { return g_exit; }
+void set_exit_code(int code) { g_exit = code; }
+
+void register_commands(CLI::App& app) {
+  add_run_command(app);
+  add_fk_command(app);
+  add_scenario_commands(app);
+  add_plot_command(app);
+}
+
+}  // namespace blaberus::cli

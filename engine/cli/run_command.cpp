@@ -1,0 +1,79 @@
+// blaberus run: load a scenario, compile its model, run its task into a run folder.
+#include <atomic>
+#include <csignal>
+#include <fmt/format.h>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "common/version.h"
+#include "dsl/scenario.h"
+#include "model/model.h"
+#include "record/run_folder.h"
+#include "tasks/task.h"
+
+namespace blaberus::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_sigint(int) { g_stop = true; }
+
+struct RunArgs {
+  std::string scenario;
+  std::string out;
+  std::string output_root = "output";
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+void run(const RunArgs& a) {
+  std::vector<dsl::Override> overrides;
+  for (const auto& s : a.sets) overrides.push_back(dsl::parse_override(s));
+  // Everything that can be wrong with the input is found before a run folder exists.
+  const auto loaded = dsl::load_scenario(a.scenario, overrides);
+  const auto model = model::compile_model(loaded.scenario.robot, tasks::requested_rom(loaded.scenario), &loaded.sources);
+  tasks::validate_task(loaded, model);
+
+  auto run = a.out.empty() ? record::RunFolder::create_new(a.output_root, loaded.scenario.name)
+                           : record::RunFolder::create_exact(a.out);
+  run.set_fields({{"scenario_file", a.scenario},
+                  {"overrides", a.sets},
+                  {"model_fingerprint", model.fingerprint},
+                  {"rom_set", model.rom_set},
+                  {"seed", loaded.scenario.seed},
+                  {"scenario", dsl::resolved_json(loaded.scenario)}});
+  if (!a.quiet) fmt::print("run {}: {}\n", loaded.scenario.name, run.dir().string());
+  std::signal(SIGINT, on_sigint);
+  Progress progress;
+  tasks::TaskContext ctx{loaded, model, run, progress, g_stop};
+  try {
+    const bool finished = tasks::run_task(ctx);
+    if (!finished || g_stop) {
+      run.interrupt();
+      throw RunError("interrupted; partial results are in " + run.dir().string());
+    }
+    run.complete();
+  } catch (const RunError& e) {
+    if (run.status() == record::RunStatus::Running) run.fail(e.what());
+    throw;
+  } catch (const std::exception& e) {
+    run.fail(e.what());
+    throw RunError(e.what());
+  }
+  if (!a.quiet) fmt::print("complete: {}/report.md\n", run.dir().string());
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  auto* c = app.add_subcommand("run", "Run a scenario; results go to a new folder under output/ (or --out DIR).\n"
+                                      "Example: blaberus run scenarios/workspace_front.yaml --set workspace.samples_per_joint=7");
+  c->add_option("scenario", args->scenario, "scenario file")->required()->check(CLI::ExistingFile);
+  c->add_option("--out", args->out, "write the run into exactly this folder (created; refused if not empty)");
+  c->add_option("--output-root", args->output_root, "where new run folders are made")->capture_default_str();
+  c->add_option("--set", args->sets, "override a key: --set key.path=value (repeatable)");
+  c->add_flag("--quiet", args->quiet, "print nothing on success");
+  c->callback([args] { run(*args); });
+}
+
+}  // namespace blaberus::cli

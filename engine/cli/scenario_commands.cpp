@@ -1,0 +1,90 @@
+// blaberus validate | resolve | schema: the scenario language without running anything.
+#include <fmt/format.h>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "dsl/scenario.h"
+#include "model/model.h"
+
+namespace blaberus::cli {
+namespace {
+
+struct ScenarioArgs {
+  std::vector<std::string> files;
+  std::vector<std::string> sets;
+  bool json = false;
+};
+
+std::vector<dsl::Override> overrides(const std::vector<std::string>& sets) {
+  std::vector<dsl::Override> o;
+  for (const auto& s : sets) o.push_back(dsl::parse_override(s));
+  return o;
+}
+
+// Loads, types and compiles the model, so "valid" means the run would start.
+dsl::LoadedScenario check(const std::string& file, const std::vector<dsl::Override>& o) {
+  auto loaded = dsl::load_scenario(file, o);
+  const auto& s = loaded.scenario;
+  const std::string rom = s.task == dsl::TaskKind::Workspace ? s.workspace.rom : "";
+  model::compile_model(s.robot, rom, &loaded.sources);
+  return loaded;
+}
+
+void run_validate(const ScenarioArgs& a) {
+  int bad = 0;
+  for (const auto& f : a.files) {
+    try {
+      check(f, overrides(a.sets));
+      fmt::print("{}: ok\n", f);
+    } catch (const InputError& e) {
+      std::cerr << e.what() << "\n";
+      ++bad;
+    }
+  }
+  if (bad) {
+    fmt::print(stderr, "{} of {} file(s) have errors\n", bad, a.files.size());
+    set_exit_code(2);
+  }
+}
+
+void run_resolve(const ScenarioArgs& a) {
+  const auto loaded = check(a.files.at(0), overrides(a.sets));
+  nlohmann::json j = dsl::resolved_json(loaded.scenario);
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    // YAML is a superset of JSON; block-style output would need a YAML emitter for little gain.
+    std::cout << "# resolved scenario (SI units), from " << a.files[0] << "\n" << j.dump(2) << "\n";
+  }
+}
+
+}  // namespace
+
+void add_scenario_commands(CLI::App& app) {
+  auto args = std::make_shared<ScenarioArgs>();
+  auto* v = app.add_subcommand("validate", "Check scenario files without running them (exit 2 if any has errors).\n"
+                                           "Example: blaberus validate scenarios/*.yaml");
+  v->add_option("files", args->files, "scenario files")->required()->check(CLI::ExistingFile);
+  v->add_option("--set", args->sets, "override a key, e.g. workspace.samples_per_joint=5");
+  v->callback([args] { run_validate(*args); });
+
+  auto rargs = std::make_shared<ScenarioArgs>();
+  auto* r = app.add_subcommand("resolve", "Print the fully resolved scenario (extends, robot, params, --set applied; SI units).\n"
+                                          "Example: blaberus resolve scenarios/workspace_front.yaml --json");
+  r->add_option("file", rargs->files, "scenario file")->required()->expected(1)->check(CLI::ExistingFile);
+  r->add_option("--set", rargs->sets, "override a key");
+  r->add_flag("--json", rargs->json, "JSON only (no comment line)");
+  r->callback([rargs] { run_resolve(*rargs); });
+
+  auto* s = app.add_subcommand("schema", "Print the JSON Schema of the scenario language (for editors and validators).\n"
+                                         "Example: blaberus schema > blaberus.schema.json");
+  auto robot_only = std::make_shared<bool>(false);
+  s->add_flag("--robot", *robot_only, "the schema of a robot file instead");
+  s->callback([robot_only] {
+    nlohmann::json j = *robot_only ? dsl::robot_schema() : dsl::scenario_schema();
+    std::cout << j.dump(2) << "\n";
+  });
+}
+
+}  // namespace blaberus::cli

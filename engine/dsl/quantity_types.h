@@ -1,0 +1,31 @@
+#pragma once
+// Typed quantities for scenario structs: a Length can only be read from a length ("4.452 in"),
+// an Angle only from an angle ("35 deg"). Values are SI.
+#include <numbers>
+
+#include "dsl/units.h"
+
+namespace blaberus::dsl {
+
+template <Dim D>
+struct Q {
+  static constexpr Dim dim = D;
+  double si = 0.0;
+  constexpr bool operator==(const Q&) const = default;
+};
+
+using Length = Q<dims::Length>;
+using Angle = Q<dims::Angle>;
+using Mass = Q<dims::Mass>;
+using Time = Q<dims::Time>;
+using Frequency = Q<dims::Frequency>;
+using Force = Q<dims::Force>;
+using Pressure = Q<dims::Pressure>;
+using InertiaQ = Q<dims::Inertia>;
+using Velocity = Q<dims::Velocity>;
+
+constexpr Length inches(double v) { return {v * 0.0254}; }
+constexpr Angle degrees(double v) { return {v * std::numbers::pi / 180.0}; }
+constexpr Time seconds(double v) { return {v}; }
+
+}  // namespace blaberus::dsl

@@ -1,0 +1,98 @@
+#include "dsl/scenario.h"
+
+namespace blaberus::dsl {
+
+template <class T>
+static T type_tree(const Node& tree, SourceMap* sources) {
+  ParseContext ctx;
+  T out{};
+  read_value(tree, out, "", ctx, {});
+  if (!ctx.diags.empty()) throw InputError(std::move(ctx.diags));
+  if (sources) *sources = std::move(ctx.sources);
+  return out;
+}
+
+LoadedScenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides) {
+  LoadedScenario out;
+  out.file = file;
+  out.tree = load_resolved(file, overrides);
+  out.scenario = type_tree<Scenario>(out.tree, &out.sources);
+  if (out.scenario.name.empty()) out.scenario.name = file.stem().string();
+  return out;
+}
+
+RobotConfig load_robot(const std::filesystem::path& file, const std::vector<Override>& overrides, SourceMap* sources) {
+  // A robot file given on its own is addressed with "robot." paths in --set, like in a scenario.
+  std::vector<Override> local;
+  for (const auto& o : overrides) {
+    if (o.path.rfind("robot.", 0) != 0)
+      throw InputError({{{"--set " + o.path, 0, 0}, o.path, "with a robot file, override keys start with 'robot.'", ""}});
+    local.push_back({o.path.substr(6), o.value});
+  }
+  Node tree = load_resolved(file, local);
+  SourceMap local_sources;
+  RobotConfig r = type_tree<RobotConfig>(tree, &local_sources);
+  if (sources)
+    for (auto& [k, v] : local_sources) (*sources)["robot." + k] = v;
+  return r;
+}
+
+namespace {
+
+nlohmann::json extends_schema() {
+  using nlohmann::json;
+  json list = json::object();
+  list["type"] = "array";
+  list["items"] = json{{"type", "string"}};
+  json any = json::array();
+  any.push_back(json{{"type", "string"}});
+  any.push_back(list);
+  json s = json::object();
+  s["anyOf"] = any;
+  s["description"] = "file(s) this one deep-merges on top of";
+  return s;
+}
+
+nlohmann::json params_schema() {
+  nlohmann::json s = nlohmann::json::object();
+  s["type"] = "object";
+  s["description"] = "named values for ${name} references";
+  return s;
+}
+
+}  // namespace
+
+nlohmann::json scenario_schema() {
+  using nlohmann::json;
+  json s = schema_of<Scenario>();
+  s["$schema"] = "https://json-schema.org/draft/2020-12/schema";
+  s["title"] = "blaberus scenario";
+  // `extends` is consumed before typing, so it only appears in raw files.
+  s["properties"]["extends"] = extends_schema();
+  s["properties"]["params"] = params_schema();
+  // A raw scenario may name its robot file instead of containing it.
+  json robot = s["properties"]["robot"];
+  robot["properties"]["extends"] = extends_schema();
+  robot["properties"]["params"] = params_schema();
+  json any = json::array();
+  any.push_back(robot);
+  any.push_back(json{{"type", "string"}});
+  json r = json::object();
+  r["anyOf"] = any;
+  r["description"] = "a robot file (relative to this file) or a robot description";
+  s["properties"]["robot"] = r;
+  return s;
+}
+
+nlohmann::json robot_schema() {
+  nlohmann::json s = schema_of<RobotConfig>();
+  s["$schema"] = "https://json-schema.org/draft/2020-12/schema";
+  s["title"] = "blaberus robot file";
+  s["properties"]["extends"] = extends_schema();
+  s["properties"]["params"] = params_schema();
+  return s;
+}
+
+nlohmann::json resolved_json(const Scenario& s) { return dump_value(s); }
+
+}  // namespace blaberus::dsl

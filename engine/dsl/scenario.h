@@ -1,0 +1,126 @@
+#pragma once
+// The typed scenario: what a user's YAML file says, fully resolved, in SI units.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsl/resolve.h"
+#include "dsl/robot_config.h"
+
+namespace blaberus::dsl {
+
+enum class TaskKind { Workspace };
+template <>
+struct EnumNames<TaskKind> {
+  static constexpr std::array names{std::pair{TaskKind::Workspace, "workspace"}};
+};
+
+enum class BackendKind { Kinematic, Bullet, Hardware };
+template <>
+struct EnumNames<BackendKind> {
+  static constexpr std::array names{std::pair{BackendKind::Kinematic, "kinematic"}, std::pair{BackendKind::Bullet, "bullet"},
+                                    std::pair{BackendKind::Hardware, "hardware"}};
+};
+
+enum class FigureFormat { Png, Svg, Pdf };
+template <>
+struct EnumNames<FigureFormat> {
+  static constexpr std::array names{std::pair{FigureFormat::Png, "png"}, std::pair{FigureFormat::Svg, "svg"},
+                                    std::pair{FigureFormat::Pdf, "pdf"}};
+};
+
+enum class SignalFormat { Csv, Hdf5 };
+template <>
+struct EnumNames<SignalFormat> {
+  static constexpr std::array names{std::pair{SignalFormat::Csv, "csv"}, std::pair{SignalFormat::Hdf5, "hdf5"}};
+};
+
+// A horizontal slice of a workspace cloud whose x extent is reported (the seed's "stance length
+// at z = -8 in").
+struct StanceSliceConfig {
+  Length z;
+  std::optional<Length> y;
+  Length tolerance = inches(0.25);
+  template <class A>
+  void visit(A& a) {
+    a.field("z", z, "height of the slice in the BC-joint frame", {.required = true});
+    a.field("y", y, "also restrict to this lateral position (a foot-path plane)");
+    a.field("tolerance", tolerance, "half-thickness of the slice", {.min = "0 m"});
+  }
+};
+
+struct WorkspaceTaskConfig {
+  std::vector<std::string> legs{"RF", "RM", "RR"};
+  std::string rom;  // empty: the robot's default_rom
+  int samples_per_joint = 13;
+  std::map<std::string, int> samples;  // per-joint override of samples_per_joint
+  Length grid_cell = inches(0.25);
+  std::vector<StanceSliceConfig> stance_slices;
+  template <class A>
+  void visit(A& a) {
+    a.field("legs", legs, "legs to sweep (RF, RM, RR, LF, LM, LR)");
+    a.field("rom", rom, "named ROM set of the robot file; default: the robot's default_rom");
+    a.field("samples_per_joint", samples_per_joint, "grid points per joint over its range, ends included", {.min = "2", .max = "1000"});
+    a.field("samples", samples, "per-joint override of samples_per_joint, e.g. {ft: 25}", {.min = "2", .max = "1000"});
+    a.field("grid_cell", grid_cell, "cell size of the reachable-point grid", {.min = "0.1 mm", .max = "10 in"});
+    a.field("stance_slices", stance_slices, "horizontal slices whose x extent is reported per leg");
+  }
+};
+
+struct OutputConfig {
+  std::vector<FigureFormat> figure_formats{FigureFormat::Png, FigureFormat::Svg};
+  SignalFormat signals = SignalFormat::Csv;
+  template <class A>
+  void visit(A& a) {
+    a.field("figure_formats", figure_formats, "figure files to write: png | svg | pdf");
+    a.field("signals", signals, "signal log format: csv | hdf5");
+  }
+};
+
+struct Scenario {
+  int schema_version = 1;
+  std::string name;
+  std::string description;
+  TaskKind task = TaskKind::Workspace;
+  BackendKind backend = BackendKind::Kinematic;
+  std::uint64_t seed = 1;
+  RobotConfig robot;
+  WorkspaceTaskConfig workspace;
+  OutputConfig output;
+  template <class A>
+  void visit(A& a) {
+    a.field("schema_version", schema_version, "scenario language version this file is written for", {.required = true, .min = "1", .max = "1"});
+    a.field("name", name, "scenario name (run folders are named after it); default: the file name");
+    a.field("description", description, "what the scenario is for");
+    a.field("task", task, "what the scenario does: workspace", {.required = true});
+    a.field("backend", backend, "where it runs: kinematic | bullet | hardware");
+    a.field("seed", seed, "random seed; the same seed gives the same numbers");
+    a.field("robot", robot, "the robot: a robot file (robots/robot5.yaml) or its contents", {.required = true});
+    a.field("workspace", workspace, "settings of the workspace task");
+    a.field("output", output, "what the run writes");
+    a.ignore("params");
+  }
+};
+
+struct LoadedScenario {
+  Scenario scenario;
+  Node tree;           // the resolved document tree (after extends, robot, --set and params)
+  SourceMap sources;   // key path -> where its value was written
+  std::filesystem::path file;
+};
+
+// Loads, resolves and types a scenario; every problem of the file in one InputError.
+LoadedScenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
+
+// Types an already resolved tree (used for robot files given directly, e.g. `blaberus fk --robot`).
+RobotConfig load_robot(const std::filesystem::path& file, const std::vector<Override>& overrides = {},
+                       SourceMap* sources = nullptr);
+
+nlohmann::json scenario_schema();
+nlohmann::json robot_schema();
+nlohmann::json resolved_json(const Scenario& s);
+
+}  // namespace blaberus::dsl

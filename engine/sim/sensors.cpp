@@ -1,0 +1,13 @@
+#include "sim/sensors.h"
+
+namespace blaberus::sim {
+
+Sensors::Sensors(const PlantLayout& layout) : joints_(layout.joints.size()), feet_(layout.legs.size()) {}
+
+void Sensors::clear() {
+  time = Timestamp{};
+  for (auto& j : joints_) j = JointSensors{};
+  for (auto& f : feet_) f = FootSensors{};
+}
+
+}  // namespace blaberus::sim

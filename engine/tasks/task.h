@@ -1,0 +1,33 @@
+#pragma once
+// A scenario task (workspace sweep, later IK validation, walking, ...) runs inside a run
+// folder with the compiled model; it writes its data, metrics, figures and report there.
+#include <atomic>
+
+#include "common/progress.h"
+#include "dsl/scenario.h"
+#include "model/model.h"
+#include "record/run_folder.h"
+
+namespace blaberus::tasks {
+
+struct TaskContext {
+  const dsl::LoadedScenario& loaded;
+  const model::Model& model;
+  record::RunFolder& run;
+  Progress& progress;
+  const std::atomic<bool>& stop;  // set by SIGINT; a task checks it and returns early
+};
+
+// The ROM set a scenario's task asks for ("" = the robot's default).
+std::string requested_rom(const dsl::Scenario& s);
+
+// Checks what the model compile cannot (legs named by the task exist, ...). InputError if not.
+void validate_task(const dsl::LoadedScenario& loaded, const model::Model& model);
+
+// Runs the scenario's task. Returns false if it stopped early because `stop` was set.
+bool run_task(TaskContext& ctx);
+
+bool run_workspace(TaskContext& ctx);
+void validate_workspace(const dsl::LoadedScenario& loaded, const model::Model& model);
+
+}  // namespace blaberus::tasks

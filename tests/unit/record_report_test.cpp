@@ -1,0 +1,52 @@
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <stdexcept>
+
+#include "record/report.h"
+
+using namespace blaberus::record;
+
+TEST(RecordReport, MetricsJsonKeepsOrderUnitsAndSeedWhereGiven) {
+  const auto j = metrics_json({{"speed", 0.31, "m/s", "0.3 (Fig. 4.2)"},
+                               {"cot", std::numeric_limits<double>::quiet_NaN(), "1", ""}});
+  EXPECT_EQ(j.dump(), R"({"speed":{"value":0.31,"unit":"m/s","seed":"0.3 (Fig. 4.2)"},"cot":{"value":null,"unit":"1"}})");
+  EXPECT_THROW(metrics_json({{"a", 1, "", ""}, {"a", 2, "", ""}}), std::invalid_argument);
+  EXPECT_THROW(metrics_json({{"", 1, "", ""}}), std::invalid_argument);
+}
+
+TEST(RecordReport, TableWithoutSeedColumnWhenNoMetricHasOne) {
+  Report r;
+  r.title = "Tripod gait";
+  r.summary = "Flat ground, 10 s.";
+  r.metrics = {{"speed", 0.3125, "m/s", ""}, {"max pressure", 620528.0, "Pa", ""}};
+  EXPECT_EQ(render_report(r),
+            "# Tripod gait\n\n"
+            "Flat ground, 10 s.\n\n"
+            "| Metric | Value | Unit |\n|:--|--:|:--|\n"
+            "| speed | 0.3125 | m/s |\n"
+            "| max pressure | 620528 | Pa |\n\n");
+}
+
+TEST(RecordReport, SeedColumnEscapedCellsAndFigures) {
+  Report r;
+  r.title = "Cruse | compare";
+  r.metrics = {{"speed", 0.31, "m/s", "0.3"}, {"stance|swing", 0.5, "1", ""},
+               {"cot", std::numeric_limits<double>::quiet_NaN(), "1", ""}};
+  r.figures = {"figures/leg RF q.png", "snapshots/pose.png"};
+  EXPECT_EQ(render_report(r),
+            "# Cruse \\| compare\n\n"
+            "| Metric | Value | Unit | Seed |\n|:--|--:|:--|:--|\n"
+            "| speed | 0.31 | m/s | 0.3 |\n"
+            "| stance\\|swing | 0.5 | 1 |  |\n"
+            "| cot | n/a | 1 |  |\n\n"
+            "## Figures\n\n"
+            "![leg RF q](<figures/leg RF q.png>)\n\n"
+            "![pose](snapshots/pose.png)\n\n");
+}
+
+TEST(RecordReport, AbsoluteFigurePathIsRefused) {
+  Report r;
+  r.figures = {"/tmp/q.png"};
+  EXPECT_THROW(render_report(r), std::invalid_argument);
+}
