@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(PNG REQUIRED)  # the plot tests decode the PNGs they make
 include(GoogleTest)
 
 # Every tests/unit/<name>_test.cpp is its own test binary, linked against the whole engine.
@@ -6,7 +7,7 @@ file(GLOB unit_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.
 foreach(src ${unit_tests})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE blaberus_engine GTest::gtest_main blaberus_warnings)
+  target_link_libraries(${name} PRIVATE blaberus_engine GTest::gtest_main PNG::PNG blaberus_warnings)
   target_compile_definitions(${name} PRIVATE
     BLABERUS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     BLABERUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

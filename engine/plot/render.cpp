@@ -197,21 +197,26 @@ void marker(int shape, Point c, double r_mm, double kx, double ky, std::vector<P
     ys.push_back(c.y + v * r_mm * ky);
   };
   switch (shape % 4) {
-    case 0:
-      for (int k = 0; k < 20; ++k)
-        add(std::cos(std::numbers::pi * k / 10.0), std::sin(std::numbers::pi * k / 10.0));
+    case 0: {
+      // Corners by size: 6 for a 2 px dot (dense clouds have many), 12 at the default 4 px.
+      const int n = std::clamp(static_cast<int>(3.0 * r_mm / kMmPerPx), 6, 24);
+      for (int k = 0; k < n; ++k)
+        add(std::cos(2.0 * std::numbers::pi * k / n), std::sin(2.0 * std::numbers::pi * k / n));
       break;
+    }
     case 1: add(-0.89, -0.89), add(0.89, -0.89), add(0.89, 0.89), add(-0.89, 0.89); break;
     case 2: add(0.0, 1.3), add(-1.15, -0.7), add(1.15, -0.7); break;
     default: add(0.0, 1.25), add(1.25, 0.0), add(0.0, -1.25), add(-1.25, 0.0); break;
   }
 }
 
-double marker_radius(const Series& s, const Style& st) { return (1.3 * s.width + 2.2) * st.px; }
+// 4 px for the default width 2; thin series (dense clouds) get small dots.
+double marker_radius(const Series& s, const Style& st) { return (1.6 * s.width + 0.8) * st.px; }
 
-// Draws one series clipped to `box`; adds what it drew to `shapes` for legend placement.
+// Draws one series clipped to `box`; adds what it drew to `shapes` (if given) for placing
+// the legend.
 void draw_series(plstream& pl, const Series& s, std::size_t index, const Box& box, double kx,
-                 double ky, const Style& st, std::vector<std::vector<Point>>& shapes) {
+                 double ky, const Style& st, std::vector<std::vector<Point>>* shapes) {
   const int key = series_key(s, index);
   pl.col0(kFirstSeries + key);
   std::vector<PLFLT> xs, ys;
@@ -222,14 +227,14 @@ void draw_series(plstream& pl, const Series& s, std::size_t index, const Box& bo
       ys.clear();
       for (const Point& p : line) xs.push_back(p.x), ys.push_back(p.y);
       pl.line(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
-      shapes.push_back(std::move(line));
+      if (shapes) shapes->push_back(std::move(line));
     }
   }
   if (s.style != Series::Line) {
     for (const Point& p : visible_points(s.x, s.y, box)) {
       marker(key, p, marker_radius(s, st), kx, ky, xs, ys);
       pl.fill(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
-      shapes.push_back({p});
+      if (shapes) shapes->push_back({p});
     }
   }
 }
@@ -301,9 +306,12 @@ void draw_panel(plstream& pl, const Panel& p, double ylabel_mm, const Page& page
   pl.width(st.grid_w_px);
   pl.box("g", p.xt.step, 0, "g", p.yt.step, 0);
 
+  const bool legend = f.legend && std::any_of(f.series.begin(), f.series.end(),
+                                              [](const Series& s) { return !s.label.empty(); });
   std::vector<std::vector<Point>> shapes;
   for (std::size_t i = 0; i < f.series.size(); ++i)
-    draw_series(pl, f.series[i], i, {p.x, p.y}, p.x.span() / p.w, p.y.span() / p.h, st, shapes);
+    draw_series(pl, f.series[i], i, {p.x, p.y}, p.x.span() / p.w, p.y.span() / p.h, st,
+                legend ? &shapes : nullptr);
 
   pl.col0(kAxis);
   pl.width(st.axis_w_px);
@@ -333,7 +341,7 @@ void draw_panel(plstream& pl, const Panel& p, double ylabel_mm, const Page& page
   if (!f.title.empty())
     edge_text(pl, "t", 0.5 * em + 0.5 * kTitleScale * em, 0.5, 0.5, literal(f.title),
               kTitleScale, st);
-  draw_legend(pl, p, shapes, st);
+  if (legend) draw_legend(pl, p, shapes, st);
 }
 
 }  // namespace

@@ -8,12 +8,13 @@
 #include <stdexcept>
 
 #include "common/errors.h"
+#include "record/input_error.h"
 
 namespace blaberus::record {
 
 EventLog::EventLog(std::filesystem::path path) : path_(std::move(path)), out_(path_) {}
 
-void EventLog::append(double t, std::string_view kind, const nlohmann::json& fields) {
+void EventLog::append(double t, std::string_view kind, const nlohmann::ordered_json& fields) {
   if (!std::isfinite(t)) throw std::invalid_argument(fmt::format("event '{}' at non-finite time", kind));
   if (kind.empty()) throw std::invalid_argument("event without a kind");
   if (!fields.is_null() && !fields.is_object())
@@ -25,7 +26,7 @@ void EventLog::append(double t, std::string_view kind, const nlohmann::json& fie
     for (const auto& [key, value] : fields.items()) {
       if (key == "t" || key == "kind")
         throw std::invalid_argument(fmt::format("event '{}': field '{}' is reserved", kind, key));
-      line[key] = nlohmann::ordered_json(value);
+      line[key] = value;
     }
   }
   const std::string text = line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
@@ -65,14 +66,14 @@ std::vector<nlohmann::ordered_json> read_events(const std::filesystem::path& pat
     std::string_view line(text.data() + start, (nl == std::string::npos ? text.size() : nl) - start);
     start = nl == std::string::npos ? text.size() : nl + 1;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    const SourceLoc loc{path.string(), line_no, 1};
-    if (line.empty()) throw InputError({Diagnostic{loc, "", "empty line in an event log", ""}});
+    const std::string file = path.string();
+    if (line.empty()) throw input_error_at(file, line_no, 1, "", "empty line in an event log");
     auto event = nlohmann::ordered_json::parse(line, nullptr, /*allow_exceptions=*/false);
     if (event.is_discarded())
-      throw InputError({Diagnostic{loc, "", "not a JSON object", "each line holds one {\"t\":..., \"kind\":...}"}});
+      throw input_error_at(file, line_no, 1, "", "not a JSON object", "each line holds one {\"t\":..., \"kind\":...}");
     if (!event.is_object() || !event.contains("t") || !event["t"].is_number() || !event.contains("kind") ||
         !event["kind"].is_string())
-      throw InputError({Diagnostic{loc, "", "an event needs a number \"t\" and a string \"kind\"", ""}});
+      throw input_error_at(file, line_no, 1, "", "an event needs a number \"t\" and a string \"kind\"");
     events.push_back(std::move(event));
   }
   return events;

@@ -23,7 +23,8 @@ class EventLog {
 
   // `fields` is an object (or null for none) and must not hold "t" or "kind". `t` must be
   // finite. Thread-safe: a fault may be reported from another thread than the control loop.
-  void append(double t, std::string_view kind, const nlohmann::json& fields = nullptr);
+  // Fields keep the order given (ordered_json; a plain json converts, with its keys sorted).
+  void append(double t, std::string_view kind, const nlohmann::ordered_json& fields = nullptr);
   void close();  // renames to the final name; idempotent
 
   std::size_t size() const;

@@ -104,8 +104,9 @@ RunFolder RunFolder::create_exact(const fs::path& requested) {
       throw InputError(fmt::format("cannot create output folder '{}': {}", dir.string(), ec.message()));
     if (!fs::is_directory(dir, ec)) throw InputError(fmt::format("--out '{}' exists and is not a folder", dir.string()));
     if (!fs::is_empty(dir, ec))
-      throw InputError({Diagnostic{{}, "", fmt::format("--out '{}' exists and is not empty", dir.string()),
-                                   "a run never overwrites another; choose a new folder or empty this one"}});
+      throw InputError(fmt::format("--out '{}' exists and is not empty (a run never overwrites another; "
+                                   "choose a new folder or empty this one)",
+                                   dir.string()));
   }
   return RunFolder(dir, Clock::now());
 }
@@ -118,16 +119,16 @@ fs::path RunFolder::subdir(const char* name) const {
   return p;
 }
 
-void RunFolder::set_fields(const nlohmann::json& fields) {
+void RunFolder::set_fields(const nlohmann::ordered_json& fields) {
   if (!fields.is_object()) throw std::invalid_argument("RunFolder::set_fields: fields must be a JSON object");
   for (const auto& [key, value] : fields.items()) check_not_reserved(key);
-  for (const auto& [key, value] : fields.items()) fields_[key] = nlohmann::ordered_json(value);
+  for (const auto& [key, value] : fields.items()) fields_[key] = value;
   write_manifest();
 }
 
-void RunFolder::set_field(const std::string& key, const nlohmann::json& value) {
+void RunFolder::set_field(const std::string& key, const nlohmann::ordered_json& value) {
   check_not_reserved(key);
-  fields_[key] = nlohmann::ordered_json(value);
+  fields_[key] = value;
   write_manifest();
 }
 

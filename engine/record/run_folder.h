@@ -51,8 +51,9 @@ class RunFolder {
   // Caller fields of the manifest (resolved scenario, model fingerprint, seed, ...), kept in the
   // order given and merged over earlier ones. `fields` must be an object; the engine's own keys
   // (run, status, error, engine_version, git_hash, start_time, end_time) throw invalid_argument.
-  void set_fields(const nlohmann::json& fields);
-  void set_field(const std::string& key, const nlohmann::json& value);
+  // (ordered_json so a braced list {{"a", 1}, {"b", 2}} keeps its order; a plain json converts.)
+  void set_fields(const nlohmann::ordered_json& fields);
+  void set_field(const std::string& key, const nlohmann::ordered_json& value);
 
   // Each records the end time and rewrites manifest.json; fail() records the error message.
   void complete();

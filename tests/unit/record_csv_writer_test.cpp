@@ -125,8 +125,11 @@ TEST(RecordCsvWriter, RegistryRunGivesTheSameTableInCsvAndHdf5) {
     EXPECT_EQ(a.name, b.name);
     EXPECT_EQ(a.unit, b.unit);
     EXPECT_EQ(a.present, b.present);
-    for (std::size_t r = 0; r < csv.rows(); ++r)
-      if (a.present[r]) EXPECT_EQ(a.values[r], b.values[r]) << a.name << " row " << r;
+    for (std::size_t r = 0; r < csv.rows(); ++r) {
+      if (a.present[r]) {
+        EXPECT_EQ(a.values[r], b.values[r]) << a.name << " row " << r;
+      }
+    }
   }
   const auto pressure = csv.series(csv.column("leg.RF.alpha.p"));
   ASSERT_EQ(pressure.time.size(), 40u);

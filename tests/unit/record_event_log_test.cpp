@@ -19,7 +19,7 @@ TEST(RecordEventLog, OneObjectPerLineStartingWithTimeAndKind) {
   log.append(1.25, "phase.switch");
   log.close();
   EXPECT_EQ(slurp(dir / "events.jsonl"),
-            "{\"t\":0.5,\"kind\":\"contact\",\"force\":12.5,\"leg\":\"RF\"}\n"
+            "{\"t\":0.5,\"kind\":\"contact\",\"leg\":\"RF\",\"force\":12.5}\n"
             "{\"t\":1.25,\"kind\":\"phase.switch\"}\n");
   EXPECT_EQ(log.size(), 2u);
 }
@@ -54,12 +54,14 @@ TEST(RecordEventLog, RejectsReservedFieldsNonObjectsAndBadTimes) {
   EventLog log(dir / "events.jsonl");
   EXPECT_THROW(log.append(0, "x", {{"t", 1}}), std::invalid_argument);
   EXPECT_THROW(log.append(0, "x", {{"kind", "y"}}), std::invalid_argument);
-  EXPECT_THROW(log.append(0, "x", nlohmann::json::array({1, 2})), std::invalid_argument);
+  EXPECT_THROW(log.append(0, "x", nlohmann::ordered_json::array({1, 2})), std::invalid_argument);
+  EXPECT_NO_THROW(log.append(0, "plain", nlohmann::json{{"b", 1}, {"a", 2}}));  // a plain json converts
+  EXPECT_EQ(log.size(), 1u);
   EXPECT_THROW(log.append(std::nan(""), "x"), std::invalid_argument);
   EXPECT_THROW(log.append(0, ""), std::invalid_argument);
-  EXPECT_EQ(log.size(), 0u);
+  EXPECT_EQ(log.size(), 1u);
   log.close();
-  EXPECT_EQ(slurp(dir / "events.jsonl"), "");
+  EXPECT_EQ(slurp(dir / "events.jsonl"), "{\"t\":0,\"kind\":\"plain\",\"a\":2,\"b\":1}\n");
 }
 
 TEST(RecordEventLog, AppendsFromManyThreadsKeepWholeLines) {

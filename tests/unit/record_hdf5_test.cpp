@@ -29,6 +29,7 @@ std::string string_attribute(hid_t obj, const char* name) {
   const hid_t attr = H5Aopen(obj, name, H5P_DEFAULT);
   const hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
   char* p = nullptr;
   H5Aread(attr, type, &p);
   std::string s = p ? p : "";

@@ -10,7 +10,7 @@ using namespace blaberus::record;
 TEST(RecordReport, MetricsJsonKeepsOrderUnitsAndSeedWhereGiven) {
   const auto j = metrics_json({{"speed", 0.31, "m/s", "0.3 (Fig. 4.2)"},
                                {"cot", std::numeric_limits<double>::quiet_NaN(), "1", ""}});
-  EXPECT_EQ(j.dump(), R"({"speed":{"value":0.31,"unit":"m/s","seed":"0.3 (Fig. 4.2)"},"cot":{"value":null,"unit":"1"}})");
+  EXPECT_EQ(j.dump(), R"js({"speed":{"value":0.31,"unit":"m/s","seed":"0.3 (Fig. 4.2)"},"cot":{"value":null,"unit":"1"}})js");
   EXPECT_THROW(metrics_json({{"a", 1, "", ""}, {"a", 2, "", ""}}), std::invalid_argument);
   EXPECT_THROW(metrics_json({{"", 1, "", ""}}), std::invalid_argument);
 }

@@ -125,15 +125,19 @@ TEST(RecordRunFolder, ManifestStartsRunningWithEngineFieldsThenCallerFields) {
   EXPECT_TRUE(m["end_time"].is_null());
   EXPECT_FALSE(m.contains("error"));
 
-  run.set_fields({{"scenario", {{"gait", {{"kind", "tripod"}}}}}, {"seed", 42}});
+  run.set_fields({{"scenario", {{"gait", {{"kind", "tripod"}}}}}, {"seed", 42}});  // not alphabetical
   run.set_field("model_fingerprint", "0123456789abcdef");
   m = manifest_on_disk(run);
   EXPECT_EQ(m["scenario"]["gait"]["kind"], "tripod");
   EXPECT_EQ(m["seed"], 42);
   EXPECT_EQ(m["model_fingerprint"], "0123456789abcdef");
   EXPECT_EQ(m["status"], "running");
-  // Engine fields come first so a person opening the file sees the status at once.
-  EXPECT_EQ(run.manifest().begin().key(), "run");
+  // Engine fields come first so a person opening the file sees the status at once; caller
+  // fields follow in the order given.
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : run.manifest().items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"run", "status", "engine_version", "git_hash", "start_time", "end_time",
+                                            "scenario", "seed", "model_fingerprint"}));
   EXPECT_FALSE(fs::exists(run.dir() / "manifest.json.partial"));
 }
 

@@ -18,6 +18,9 @@
 namespace {
 thread_local long g_allocations = 0;
 }
+// GCC cannot see that these replacements pair malloc with free on purpose.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t n) {
   ++g_allocations;
   if (void* p = std::malloc(n ? n : 1)) return p;
@@ -25,6 +28,7 @@ void* operator new(std::size_t n) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 using namespace blaberus;
 using namespace blaberus::record;
@@ -50,7 +54,7 @@ struct TestWriter : RowWriter {
   void write(const RowView& r) override {
     if (gate.valid()) gate.wait();
     if (static_cast<long>(rows.size()) == fail_at) throw RunError("disk full");
-    rows.push_back({r.tick, r.time, {r.values.begin(), r.values.end()}});
+    rows.push_back({r.tick, r.time_s, {r.values.begin(), r.values.end()}});
   }
   void close() override { ++closes; }
 };
