@@ -23,7 +23,7 @@ foreach(script ${cli_tests})
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:blaberus> ${PROJECT_SOURCE_DIR})
 endforeach()
 
-if(BLABERUS_FUZZ)
+if(BLABERUS_FUZZ AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt")
   add_subdirectory(fuzz)
 endif()
 if(BLABERUS_BENCH)

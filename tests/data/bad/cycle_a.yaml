@@ -1,0 +1,3 @@
+schema_version: 1
+extends: cycle_b.yaml
+name: cycle_a

@@ -1,0 +1,3 @@
+schema_version: 1
+extends: cycle_a.yaml
+name: cycle_b

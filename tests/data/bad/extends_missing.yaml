@@ -1,0 +1,3 @@
+schema_version: 1
+extends: no_such_base.yaml
+name: extends_missing

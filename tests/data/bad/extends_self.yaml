@@ -1,0 +1,3 @@
+schema_version: 1
+extends: extends_self.yaml
+name: extends_self

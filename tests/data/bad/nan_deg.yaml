@@ -1,0 +1,6 @@
+schema_version: 1
+extends: ../../../scenarios/workspace_right_legs.yaml
+robot:
+  legs:
+    front:
+      coxa_inclination: nan deg

@@ -1,0 +1,3 @@
+# Only comments here.
+#
+# schema_version: 1
