@@ -215,6 +215,7 @@ void read_value(const Node& n, T& out, const std::string& path, ParseContext& ct
       ctx.error(n.loc, path, "expected a list, got " + n.kind_name());
       return;
     }
+    for (std::size_t i = 0; i < n.items.size(); ++i) ctx.sources[path + "[" + std::to_string(i) + "]"] = n.items[i].loc;
     if constexpr (is_array<T>::value) {
       if (n.items.size() != std::tuple_size_v<T>) {
         ctx.error(n.loc, path, "expected a list of " + std::to_string(std::tuple_size_v<T>) + " values, got " +

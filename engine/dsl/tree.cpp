@@ -35,7 +35,7 @@ void Node::set(const std::string& key, Node value, SourceLoc kloc) {
       return;
     }
   }
-  fields.emplace_back(key, std::move(value));
+  fields.push_back(NodeField{key, std::move(value)});
   key_locs.push_back(std::move(kloc));
 }
 
@@ -114,7 +114,7 @@ Node convert(const YAML::Node& y, const std::string& file, std::vector<Diagnosti
                            "first at line " + std::to_string(n.key_loc(key).line)});
           continue;
         }
-        n.fields.emplace_back(key, convert(kv.second, file, diags, depth + 1, nodes));
+        n.fields.push_back(NodeField{key, convert(kv.second, file, diags, depth + 1, nodes)});
         n.key_locs.push_back(kl);
       }
       break;

@@ -13,13 +13,15 @@
 
 namespace blaberus::dsl {
 
+struct NodeField;
+
 struct Node {
   enum class Kind { Null, Scalar, Seq, Map };
   Kind kind = Kind::Null;
   std::string scalar;  // the text of a scalar, as written
   bool quoted = false; // written in quotes: always a string, never a number
   std::vector<Node> items;                          // Seq
-  std::vector<std::pair<std::string, Node>> fields; // Map, in file order
+  std::vector<NodeField> fields;                    // Map, in file order
   std::vector<SourceLoc> key_locs;                  // Map: where each key was written
   SourceLoc loc;
 
@@ -32,6 +34,12 @@ struct Node {
   void set(const std::string& key, Node value, SourceLoc key_loc);
   void erase(std::string_view key);
   std::string kind_name() const;
+};
+
+// A key and its value in a mapping (a named struct: std::pair would need Node complete here).
+struct NodeField {
+  std::string first;
+  Node second;
 };
 
 // Parses YAML text. `file` names it in locations. Syntax errors, duplicate keys, anchors or

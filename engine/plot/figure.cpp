@@ -6,15 +6,16 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "plot/geometry.h"
 #include "plot/plplot_stream.h"
 #include "plot/render.h"
 
 namespace blaberus::plot {
 namespace {
 
-std::string xml_escape(std::string_view s) {
+std::string xml_escape(std::string_view text) {
   std::string out;
-  for (char c : s) {
+  for (char c : detail::valid_utf8(text)) {
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
@@ -37,10 +38,12 @@ void add_svg_metadata(const std::filesystem::path& file, const detail::Page& pag
     std::string labels;
     for (const auto& s : f.series)
       if (!s.label.empty()) labels += (labels.empty() ? "" : ", ") + s.label;
-    if (i > 0) desc += '\n';
-    if (many) desc += fmt::format("Panel {}: {}", i + 1, f.title.empty() ? "" : f.title + "; ");
-    desc += fmt::format("x: {}; y: {}", f.xlabel, f.ylabel);
-    if (!labels.empty()) desc += "; series: " + labels;
+    std::string line =
+        many ? fmt::format("Panel {}: {}", i + 1, f.title.empty() ? "" : f.title + "; ") : "";
+    line += fmt::format("x: {}; y: {}", f.xlabel, f.ylabel);
+    if (!labels.empty()) line += "; series: " + labels;
+    if (i > 0) desc += '\n';  // one line per panel
+    desc += xml_escape(line);
   }
   std::ifstream in(file, std::ios::binary);
   std::stringstream ss;
@@ -49,8 +52,7 @@ void add_svg_metadata(const std::filesystem::path& file, const detail::Page& pag
   const auto open = svg.find("<svg");
   const auto end = open == std::string::npos ? open : svg.find('>', open);
   if (end == std::string::npos) throw RunError("no <svg> element in " + file.string());
-  svg.insert(end + 1, "\n<title>" + xml_escape(title) + "</title>\n<desc>" +
-                          xml_escape(desc) + "</desc>");
+  svg.insert(end + 1, "\n<title>" + xml_escape(title) + "</title>\n<desc>" + desc + "</desc>");
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   out << svg;
   out.close();
@@ -60,12 +62,9 @@ void add_svg_metadata(const std::filesystem::path& file, const detail::Page& pag
 void save_page(const detail::Page& page, const std::filesystem::path& stem, Formats formats) {
   if (stem.empty() || !stem.has_filename())
     throw InputError("figure path '" + stem.string() + "' has no file name");
-  if (!formats.png && !formats.svg && !formats.pdf)
-    throw InputError("no output format selected for figure " + stem.string());
-  if (page.width_px < 50 || page.width_px > 10000 || page.height_px < 50 ||
-      page.height_px > 10000)
-    throw InputError(fmt::format("figure size {} x {} px is outside 50..10000", page.width_px,
-                                 page.height_px));
+  if (page.width_px < 50 || page.width_px > 10000 || page.height_px < 50 || page.height_px > 10000)
+    throw InputError(
+        fmt::format("figure size {} x {} px is outside 50..10000", page.width_px, page.height_px));
   if (!(page.font_scale >= 0.1 && page.font_scale <= 10.0))
     throw InputError(fmt::format("figure font scale {} is outside 0.1..10", page.font_scale));
   detail::validate(page);  // every input error before any output

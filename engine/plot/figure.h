@@ -20,21 +20,21 @@ inline constexpr int kPaletteSize = 8;
 
 struct Series {
   enum Style { Line, Points, LinePoints };
-  std::string label;          // legend text; an empty label keeps the series out of the legend
-  std::vector<double> x, y;   // equal lengths; NaN/inf points are skipped (a line breaks there)
+  std::string label;         // legend text; an empty label keeps the series out of the legend
+  std::vector<double> x, y;  // equal lengths; NaN/inf points are skipped (a line breaks there)
   Style style = Line;
-  int colour = -1;            // palette index (taken modulo kPaletteSize); -1: by position
-  double width = 2.0;         // line width in px; markers are sized from it
+  int colour = -1;     // palette index (taken modulo kPaletteSize); -1: by position
+  double width = 2.0;  // line width in px; markers are sized from it
 };
 
 struct Figure {
   std::string title, xlabel, ylabel;  // units in the labels are the caller's job
   std::vector<Series> series;
-  bool equal_aspect = false;          // one data unit is as long on x as on y (paths, maps)
+  bool equal_aspect = false;  // one data unit is as long on x as on y (paths, maps)
   std::optional<std::pair<double, double>> xlim, ylim;  // low < high; default: data + 3%
-  bool legend = true;                 // placed in the corner that hides the least data
+  bool legend = true;  // placed in the corner that hides the least data
   int width_px = 1000, height_px = 750;
-  double font_scale = 1.0;            // text size relative to the default for this size
+  double font_scale = 1.0;  // text size relative to the default for this size
 };
 
 // Panels stacked top to bottom on one page, e.g. x, y and z error against time. Each
@@ -53,7 +53,8 @@ struct Formats {
 };
 
 // Writes stem.png / stem.svg / stem.pdf (the extension is appended, never replaced), each
-// via "<file>.partial" renamed once complete and checked. SVG files carry the title and
+// via "<file>.partial" renamed once complete and checked; no format selected writes nothing
+// (the figure is still validated). SVG files carry the title and
 // labels as <title>/<desc> (cairo draws the text itself as outlines).
 // Throws InputError for a malformed figure (x/y lengths differ, limits not finite or not
 // low < high, size out of 50..10000 px) and RunError when the output cannot be written or

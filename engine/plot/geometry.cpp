@@ -72,8 +72,7 @@ Ticks make_ticks(const Range& r, int target) {
   if (big >= 1e5 || (big > 0.0 && big < 1e-3))
     t.exponent = static_cast<int>(std::floor(std::log10(big)));
   const double unit = std::pow(10.0, t.exponent);
-  const int decimals =
-      std::max(0, -static_cast<int>(std::floor(std::log10(t.step / unit) + 1e-9)));
+  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(t.step / unit) + 1e-9)));
   for (double v : t.at) t.labels.push_back(fmt::format("{:.{}f}", v / unit, decimals));
   return t;
 }
@@ -151,8 +150,7 @@ std::vector<Point> visible_points(std::span<const double> x, std::span<const dou
   return out;
 }
 
-void fit_equal_aspect(Range& x, Range& y, bool x_fixed, bool y_fixed, double& w_mm,
-                      double& h_mm) {
+void fit_equal_aspect(Range& x, Range& y, bool x_fixed, bool y_fixed, double& w_mm, double& h_mm) {
   if (w_mm <= 0.0 || h_mm <= 0.0) return;
   const double sx = x.span() / w_mm, sy = y.span() / h_mm;  // data units per mm
   auto widen = [](Range& r, double len) {
@@ -160,12 +158,50 @@ void fit_equal_aspect(Range& x, Range& y, bool x_fixed, bool y_fixed, double& w_
     r = {c - 0.5 * len, c + 0.5 * len};
   };
   if (sx < sy) {
-    if (!x_fixed) widen(x, sy * w_mm);
-    else w_mm = x.span() / sy;
+    if (!x_fixed)
+      widen(x, sy * w_mm);
+    else
+      w_mm = x.span() / sy;
   } else if (sy < sx) {
-    if (!y_fixed) widen(y, sx * h_mm);
-    else h_mm = y.span() / sx;
+    if (!y_fixed)
+      widen(y, sx * h_mm);
+    else
+      h_mm = y.span() / sx;
   }
+}
+
+std::string valid_utf8(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const std::size_t len = c < 0x80       ? 1
+                            : c >> 5 == 6  ? 2
+                            : c >> 4 == 14 ? 3
+                            : c >> 3 == 30 ? 4
+                                           : 0;
+    bool ok = len > 0 && i + len <= s.size();
+    char32_t cp = len == 1 ? c : len == 2 ? c & 0x1F : len == 3 ? c & 0x0F : c & 0x07;
+    for (std::size_t k = 1; ok && k < len; ++k) {
+      const auto cc = static_cast<unsigned char>(s[i + k]);
+      ok = (cc & 0xC0) == 0x80;
+      cp = cp << 6 | (cc & 0x3F);
+    }
+    // Overlong forms, UTF-16 surrogates and values past U+10FFFF are malformed too.
+    static constexpr std::array<char32_t, 5> kMin = {0, 0, 0x80, 0x800, 0x10000};
+    ok = ok && cp >= kMin[len] && cp <= 0x10FFFF && !(cp >= 0xD800 && cp <= 0xDFFF);
+    if (!ok) {
+      out += "\xEF\xBF\xBD";
+      ++i;
+      continue;
+    }
+    if (c < 0x20)
+      out += ' ';
+    else
+      out.append(s.substr(i, len));
+    i += len;
+  }
+  return out;
 }
 
 double text_width_em(std::string_view s) {
@@ -186,9 +222,9 @@ double text_width_em(std::string_view s) {
       i += 2;
     } else if (c >= 32 && c < 127) {
       em += kAscii[c - 32] / 2048.0;
-    } else if (c >= 0xC0) {  // lead byte of a multi-byte character
+    } else if (c >= 0xC0) {         // lead byte of a multi-byte character
       em += c >= 0xE3 ? 1.0 : 0.7;  // CJK and beyond are full width; Greek, symbols narrower
-    }  // continuation bytes and control characters add nothing
+    }                               // continuation bytes and control characters add nothing
   }
   return em;
 }
@@ -200,8 +236,8 @@ Corner pick_legend_corner(const std::vector<std::vector<Point>>& shapes, const B
   for (const auto& s : shapes) total += s.size();
   // Enough samples to see where the data is without costing much on long recordings.
   const std::size_t stride = std::max<std::size_t>(1, total / 20000);
-  constexpr std::array<Corner, 4> order = {Corner::TopRight, Corner::TopLeft,
-                                           Corner::BottomRight, Corner::BottomLeft};
+  constexpr std::array<Corner, 4> order = {Corner::TopRight, Corner::TopLeft, Corner::BottomRight,
+                                           Corner::BottomLeft};
   Corner best = Corner::TopRight;
   std::size_t best_hits = SIZE_MAX;
   for (Corner c : order) {

@@ -67,8 +67,11 @@ std::vector<Point> visible_points(std::span<const double> x, std::span<const dou
 // Equal aspect: one data unit gets the same length on both axes. Widens a free range around
 // its centre where possible; where the range to widen is fixed by the caller, shrinks that
 // side of the plot area instead. w_mm, h_mm: plot area size, updated in place.
-void fit_equal_aspect(Range& x, Range& y, bool x_fixed, bool y_fixed, double& w_mm,
-                      double& h_mm);
+void fit_equal_aspect(Range& x, Range& y, bool x_fixed, bool y_fixed, double& w_mm, double& h_mm);
+
+// `s` as valid UTF-8 for PLplot (which aborts on malformed text) and XML: malformed bytes
+// become U+FFFD, control characters a space.
+std::string valid_utf8(std::string_view s);
 
 // Width of UTF-8 text in units of the font size, from DejaVu Sans advance widths (PLplot
 // exposes no string-width query). Errs on the wide side for unknown glyphs.

@@ -111,8 +111,7 @@ bool looks_complete(FileKind kind, const std::string& b) {
     }
     case FileKind::svg:
       return (b.rfind("<?xml", 0) == 0 || b.rfind("<svg", 0) == 0) && tail_has("</svg>", 64);
-    case FileKind::pdf:
-      return b.rfind("%PDF-", 0) == 0 && tail_has("%%EOF", 64);
+    case FileKind::pdf: return b.rfind("%PDF-", 0) == 0 && tail_has("%%EOF", 64);
   }
   return false;
 }
@@ -127,12 +126,11 @@ void require_device(const std::string& device) {
   } catch (const PlplotExit& e) {
     throw RunError("PLplot failed while listing devices: " + e.message);
   }
-  if (!found)
-    throw RunError("PLplot device " + device + " not found; install plplot-driver-cairo");
+  if (!found) throw RunError("PLplot device " + device + " not found; install plplot-driver-cairo");
 }
 
-void render_to_file(FileKind kind, const std::filesystem::path& path, int width_px,
-                    int height_px, const std::function<void(plstream&)>& setup,
+void render_to_file(FileKind kind, const std::filesystem::path& path, int width_px, int height_px,
+                    const std::function<void(plstream&)>& setup,
                     const std::function<void(plstream&)>& draw,
                     const std::function<void(const std::filesystem::path&)>& finish) {
   if (t_rendering) throw RunError("render_to_file called while already rendering a figure");
@@ -154,14 +152,22 @@ void render_to_file(FileKind kind, const std::filesystem::path& path, int width_
   // We open the file and hand PLplot the FILE*: PLplot's own opening would retry, prompt
   // on stdin when it fails, and rewrite names containing "%n" or equal to "-".
   std::FILE* file = std::fopen(partial.c_str(), "wb");
-  if (!file)
-    throw RunError("cannot write " + partial.string() + ": " + std::strerror(errno));
+  if (!file) throw RunError("cannot write " + partial.string() + ": " + std::strerror(errno));
 
   // PLplot's non-fatal errors (plabort) land here instead of on stderr.
   PLINT abort_code = 0;
   std::array<char, 4096> abort_msg{};  // plabort messages are short; PLplot sprintf()s them
 
+  // Closes the file PLplot was given but will not close itself: it does so only when
+  // ending a stream that got past plinit.
+  auto close_held_file = [](plstream& pl) {
+    std::FILE* held = nullptr;
+    pl.gfile(&held);
+    if (held) std::fclose(held);
+    pl.sfile(nullptr);
+  };
   std::unique_ptr<plstream> s;
+  bool initialised = false;
   try {
     s = std::make_unique<plstream>();  // plmkstrm: a new stream, nothing shared with others
     s->sError(&abort_code, abort_msg.data());
@@ -172,12 +178,14 @@ void render_to_file(FileKind kind, const std::filesystem::path& path, int width_
     s->spause(false);
     setup(*s);
     s->init();
+    initialised = true;
     draw(*s);
     s.reset();  // plend1: the page is written and the file closed
   } catch (const PlplotExit& e) {
     // PLplot's state for this stream is unknown after an exit: ending it could hit plexit
     // again inside a destructor (std::terminate), so it is abandoned instead.
     if (file) std::fclose(file);
+    if (s) close_held_file(*s);  // a plain getter: safe even on a broken stream
     (void)s.release();
     ++g_abandoned_streams;
     remove_quietly(partial);
@@ -185,6 +193,7 @@ void render_to_file(FileKind kind, const std::filesystem::path& path, int width_
   } catch (...) {
     // A C++ exception from setup/draw left PLplot consistent: end the stream normally.
     if (file) std::fclose(file);
+    if (s && !initialised) close_held_file(*s);
     s.reset();
     remove_quietly(partial);
     throw;

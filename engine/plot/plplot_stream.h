@@ -25,8 +25,8 @@ void require_device(const std::string& device);
 // A PLplot exit or abort, an exception from `setup`/`draw`, or incomplete output ends in an
 // exception (RunError for PLplot and I/O failures); the partial file is then removed and
 // `path` is left as it was. Not reentrant: `draw` must not call render_to_file.
-void render_to_file(FileKind kind, const std::filesystem::path& path, int width_px,
-                    int height_px, const std::function<void(plstream&)>& setup,
+void render_to_file(FileKind kind, const std::filesystem::path& path, int width_px, int height_px,
+                    const std::function<void(plstream&)>& setup,
                     const std::function<void(plstream&)>& draw,
                     const std::function<void(const std::filesystem::path&)>& finish = {});
 

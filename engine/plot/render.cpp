@@ -19,6 +19,7 @@ enum Slot : PLINT { kBackground, kAxis, kText, kGrid, kLegendEdge, kFirstSeries 
 struct Rgb {
   PLINT r, g, b;
 };
+// clang-format off
 constexpr std::array<Rgb, kFirstSeries + kPaletteSize> kColours = {{
     {255, 255, 255},  // background
     {77, 77, 77},     // frame, ticks, tick numbers
@@ -28,6 +29,7 @@ constexpr std::array<Rgb, kFirstSeries + kPaletteSize> kColours = {{
     // Okabe-Ito: distinguishable with every common colour-vision deficiency.
     {0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {230, 159, 0},
     {204, 121, 167}, {86, 180, 233}, {0, 0, 0}, {240, 228, 66}}};
+// clang-format on
 
 constexpr double kMmPerPx = 25.4 / 72.0;  // the cairo devices work at 72 dpi
 // Pango renders PLplot's character height at 96 dpi on the 72 dpi page: glyphs come out 4/3
@@ -56,10 +58,10 @@ Style style_for(const Page& page) {
   return st;
 }
 
-// PLplot treats '#' as an escape; "##" prints one. Everything else (UTF-8) passes through.
+// PLplot treats '#' as an escape; "##" prints one. Other text passes as valid UTF-8.
 std::string literal(std::string_view s) {
   std::string out;
-  for (char c : s) out += c == '#' ? "##" : std::string(1, c);
+  for (char c : valid_utf8(s)) out += c == '#' ? "##" : std::string(1, c);
   return out;
 }
 
@@ -91,7 +93,7 @@ struct Panel {
   bool x_fixed = false, y_fixed = false;
   bool x_numbers = true;  // tick numbers and x label under this panel
   Ticks xt, yt;
-  double top = 0, bottom = 0;         // decorations above / below the plot area
+  double top = 0, bottom = 0;           // decorations above / below the plot area
   double x0 = 0, y0 = 0, w = 1, h = 1;  // plot area from the page's bottom left
 };
 
@@ -142,8 +144,8 @@ std::vector<Panel> layout(const Page& page, const Style& st, double& ylabel_mm) 
     for (Panel& p : panels) {
       p.xt = make_ticks(p.x, tick_target(0.8 * page_w, 7.0, st));
       const bool label_row = !p.fig->xlabel.empty() || p.xt.exponent != 0;
-      p.bottom = p.x_numbers ? gap + num_h + (label_row ? 0.35 * em + em : 0.0) + 0.4 * em
-                             : 0.8 * em;
+      p.bottom =
+          p.x_numbers ? gap + num_h + (label_row ? 0.35 * em + em : 0.0) + 0.4 * em : 0.8 * em;
       p.top = p.fig->title.empty() ? 0.9 * em : 0.5 * em + 1.3 * kTitleScale * em;
       if (pass > 0 && p.yt.exponent != 0) p.top = std::max(p.top, 0.3 * em + 1.5 * num_h);
       decorations += p.top + p.bottom;
@@ -251,7 +253,8 @@ void draw_legend(plstream& pl, const Panel& p, const std::vector<std::vector<Poi
   const double em = st.em * kLegendScale;
   const double pad = 0.55 * em, row = 1.45 * em, sample = 2.2 * em, gap = 0.6 * em;
   double text_w = 0.0;
-  for (auto i : entries) text_w = std::max(text_w, text_width_em(f.series[i].label) * em);
+  for (auto i : entries)
+    text_w = std::max(text_w, text_width_em(valid_utf8(f.series[i].label)) * em);
   const double lw = 2 * pad + sample + gap + text_w;
   const double lh = 2 * pad + row * static_cast<double>(entries.size());
   const double inset = 0.6 * st.em;
@@ -293,8 +296,7 @@ void draw_legend(plstream& pl, const Panel& p, const std::vector<std::vector<Poi
   }
 }
 
-void draw_panel(plstream& pl, const Panel& p, double ylabel_mm, const Page& page,
-                const Style& st) {
+void draw_panel(plstream& pl, const Panel& p, double ylabel_mm, const Page& page, const Style& st) {
   const Figure& f = *p.fig;
   const double page_w = page.width_px * st.px, page_h = page.height_px * st.px;
   const double em = st.em, num_h = kNumScale * em, gap = 0.45 * em;
@@ -323,8 +325,8 @@ void draw_panel(plstream& pl, const Panel& p, double ylabel_mm, const Page& page
     edge_text(pl, "lv", gap, (p.yt.at[i] - p.y.lo) / p.y.span(), 1.0, typeset(p.yt.labels[i]),
               kNumScale, st);
   if (p.yt.exponent != 0)
-    edge_text(pl, "t", 0.3 * em + 0.5 * num_h, 0.0, 0.0, exponent_label(p.yt.exponent),
-              kNumScale, st);
+    edge_text(pl, "t", 0.3 * em + 0.5 * num_h, 0.0, 0.0, exponent_label(p.yt.exponent), kNumScale,
+              st);
   const double label_row = gap + num_h + 0.35 * em + 0.5 * em;
   if (p.x_numbers) {
     for (std::size_t i = 0; i < p.xt.at.size(); ++i)
@@ -339,8 +341,8 @@ void draw_panel(plstream& pl, const Panel& p, double ylabel_mm, const Page& page
     edge_text(pl, "b", label_row, 0.5, 0.5, literal(f.xlabel), 1.0, st);
   if (!f.ylabel.empty()) edge_text(pl, "l", ylabel_mm, 0.5, 0.5, literal(f.ylabel), 1.0, st);
   if (!f.title.empty())
-    edge_text(pl, "t", 0.5 * em + 0.5 * kTitleScale * em, 0.5, 0.5, literal(f.title),
-              kTitleScale, st);
+    edge_text(pl, "t", 0.5 * em + 0.5 * kTitleScale * em, 0.5, 0.5, literal(f.title), kTitleScale,
+              st);
   if (legend) draw_legend(pl, p, shapes, st);
 }
 
@@ -351,11 +353,11 @@ void validate(const Page& page) {
   for (const Figure* f : page.panels) {
     for (const auto& s : f->series) {
       if (s.x.size() != s.y.size())
-        throw InputError(fmt::format("plot series '{}' has {} x values but {} y values",
-                                     s.label, s.x.size(), s.y.size()));
+        throw InputError(fmt::format("plot series '{}' has {} x values but {} y values", s.label,
+                                     s.x.size(), s.y.size()));
       if (!(s.width > 0.0 && s.width <= 50.0))
-        throw InputError(fmt::format("plot series '{}' has line width {}; expected (0, 50]",
-                                     s.label, s.width));
+        throw InputError(
+            fmt::format("plot series '{}' has line width {}; expected (0, 50]", s.label, s.width));
     }
     axis_range(std::nullopt, f->xlim, kPad, "x");  // throws for unusable limits
     axis_range(std::nullopt, f->ylim, kPad, "y");

@@ -116,3 +116,17 @@ TEST(AngleConventions, YoboticsOffsetsAreTheAppendixConstants) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Model, Robot3FileHasTheCoxaAlongTheLateralAxis) {
+  dsl::SourceMap s;
+  const auto m = model::compile_model(dsl::load_robot(test::source_dir() / "scenarios/robots/robot3.yaml", {}, &s), "", &s);
+  EXPECT_EQ(m.rom_set, "wide");
+  EXPECT_NEAR(m.leg("RF").l1.x(), 0.0, 1e-15);
+  EXPECT_NEAR(m.leg("RF").coxa_inclination, 0.0, 0.0);
+  EXPECT_NE(m.fingerprint, test::robot5().fingerprint);
+  EXPECT_EQ(m.joint_count(), 24);
+}
+
+}  // namespace

@@ -29,7 +29,9 @@ std::string slurp(const fs::path& p) {
 }
 
 std::uint32_t be32(const std::string& b, std::size_t at) {
-  auto u = [&](std::size_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(b[at + i])); };
+  auto u = [&](std::size_t i) {
+    return static_cast<std::uint32_t>(static_cast<unsigned char>(b[at + i]));
+  };
   return u(0) << 24 | u(1) << 16 | u(2) << 8 | u(3);
 }
 
@@ -50,6 +52,12 @@ std::vector<fs::path> partial_files(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().extension() == ".partial") out.push_back(e.path());
   return out;
+}
+
+std::size_t open_fds() {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator("/proc/self/fd")) ++n;
+  return n;
 }
 
 class PlotFigure : public ::testing::Test {
@@ -157,6 +165,18 @@ TEST_F(PlotFigure, HostileDataStillGivesValidFiles) {
   EXPECT_TRUE(partial_files(dir_).empty());
 }
 
+TEST_F(PlotFigure, MalformedTextIsRepairedNotFatal) {
+  Figure f = sine_figure();
+  f.title = "bad \xff\xfe bytes";  // PLplot alone aborts on malformed UTF-8
+  f.xlabel = "θ (rad) # µm/s² <&>";
+  f.series[0].label = "\xc3";
+  save_figure(f, dir_ / "text", Formats{true, true, false});
+  expect_png(dir_ / "text.png", 1000, 750);
+  const std::string svg = slurp(dir_ / "text.svg");
+  EXPECT_NE(svg.find("<title>bad \xEF\xBF\xBD\xEF\xBF\xBD bytes</title>"), std::string::npos);
+  EXPECT_NE(svg.find("θ (rad) # µm/s² &lt;&amp;&gt;"), std::string::npos);
+}
+
 TEST_F(PlotFigure, StackedPanelsShareOnePage) {
   MultiFigure m;
   m.title = "Foot position error";
@@ -202,18 +222,24 @@ TEST_F(PlotFigure, MalformedFiguresAreInputErrorsBeforeAnyOutput) {
   Figure tiny = sine_figure();
   tiny.width_px = 10;
   EXPECT_THROW(save_figure(tiny, dir_ / "c"), InputError);
-  EXPECT_THROW(save_figure(sine_figure(), dir_ / "d", Formats{false, false, false}), InputError);
+  EXPECT_THROW(save_figure(mismatch, dir_ / "d", Formats{false, false, false}), InputError);
+  EXPECT_NO_THROW(save_figure(sine_figure(), dir_ / "d", Formats{false, false, false}));
   EXPECT_THROW(save_figure(sine_figure(), ""), InputError);
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
-TEST_F(PlotFigure, FailedRenderKeepsThePreviousFile) {
+TEST_F(PlotFigure, FailedRenderKeepsThePreviousFileAndLeaksNoFile) {
   const fs::path path = dir_ / "keep.png";
   { std::ofstream(path) << "previous"; }
   auto noop = [](plstream&) {};
-  EXPECT_THROW(detail::render_to_file(detail::FileKind::png, path, 200, 100, noop,
-                                      [](plstream&) { throw std::runtime_error("boom"); }),
+  auto boom = [](plstream&) { throw std::runtime_error("boom"); };
+  const std::size_t fds = open_fds();
+  // Failing after plinit (PLplot closes the file) and before it (we must).
+  EXPECT_THROW(detail::render_to_file(detail::FileKind::png, path, 200, 100, noop, boom),
                std::runtime_error);
+  EXPECT_THROW(detail::render_to_file(detail::FileKind::png, path, 200, 100, boom, noop),
+               std::runtime_error);
+  EXPECT_EQ(open_fds(), fds);
   EXPECT_EQ(slurp(path), "previous");
   EXPECT_TRUE(partial_files(dir_).empty());
 }
@@ -225,15 +251,18 @@ TEST_F(PlotFigure, PlplotExitBecomesRunError) {
   auto plexit_fn = reinterpret_cast<ExitFn>(dlsym(RTLD_DEFAULT, "plexit"));
   if (!plexit_fn) GTEST_SKIP() << "plexit not found in the loaded PLplot";
   const fs::path path = dir_ / "exit.png";
+  const std::size_t fds = open_fds();
   try {
-    detail::render_to_file(detail::FileKind::png, path, 200, 100, [](plstream&) {},
-                           [&](plstream&) { plexit_fn("simulated fatal error"); });
+    detail::render_to_file(
+        detail::FileKind::png, path, 200, 100, [](plstream&) {},
+        [&](plstream&) { plexit_fn("simulated fatal error"); });
     FAIL() << "expected RunError";
   } catch (const RunError& e) {
     EXPECT_NE(std::string(e.what()).find("simulated fatal error"), std::string::npos);
   }
   EXPECT_FALSE(fs::exists(path));
   EXPECT_TRUE(partial_files(dir_).empty());
+  EXPECT_EQ(open_fds(), fds);               // the abandoned stream's file is closed
   save_figure(sine_figure(), dir_ / "after");  // later figures still work
   expect_png(dir_ / "after.png", 1000, 750);
 }
@@ -241,8 +270,9 @@ TEST_F(PlotFigure, PlplotExitBecomesRunError) {
 TEST_F(PlotFigure, PlplotAbortBecomesRunError) {
   const fs::path path = dir_ / "abort.png";
   try {
-    detail::render_to_file(detail::FileKind::png, path, 200, 100, [](plstream&) {},
-                           [](plstream& pl) { pl.vpor(0.8, 0.2, 0.0, 1.0); });  // invalid
+    detail::render_to_file(
+        detail::FileKind::png, path, 200, 100, [](plstream&) {},
+        [](plstream& pl) { pl.vpor(0.8, 0.2, 0.0, 1.0); });  // invalid
     FAIL() << "expected RunError";
   } catch (const RunError& e) {
     EXPECT_NE(std::string(e.what()).find("plvpor"), std::string::npos) << e.what();
@@ -258,7 +288,8 @@ TEST_F(PlotFigure, UnknownDeviceIsARunErrorWithoutPrompting) {
   } catch (const RunError& e) {
     EXPECT_NE(std::string(e.what()).find("install plplot-driver-cairo"), std::string::npos);
   }
-  for (const char* d : {"pngcairo", "svgcairo", "pdfcairo"}) EXPECT_NO_THROW(detail::require_device(d));
+  for (const char* d : {"pngcairo", "svgcairo", "pdfcairo"})
+    EXPECT_NO_THROW(detail::require_device(d));
 }
 
 TEST_F(PlotFigure, NestedRenderIsRefusedNotDeadlocked) {
@@ -267,8 +298,8 @@ TEST_F(PlotFigure, NestedRenderIsRefusedNotDeadlocked) {
   EXPECT_THROW(detail::render_to_file(detail::FileKind::png, path, 200, 100, noop,
                                       [&](plstream&) {
                                         detail::render_to_file(detail::FileKind::png,
-                                                               dir_ / "inner.png", 200, 100,
-                                                               noop, noop);
+                                                               dir_ / "inner.png", 200, 100, noop,
+                                                               noop);
                                       }),
                RunError);
   EXPECT_FALSE(fs::exists(dir_ / "inner.png"));

@@ -163,6 +163,15 @@ TEST(PlotText, WidthEstimateOrdersStrings) {
   EXPECT_GT(text_width_em("θ (rad)"), text_width_em(" (rad)"));
 }
 
+TEST(PlotText, MalformedUtf8IsReplacedNotPassedOn) {
+  EXPECT_EQ(valid_utf8("µm/s² θ"), "µm/s² θ");
+  const std::string bad = valid_utf8("a\xff b\xe2\x82");  // stray byte, cut-off sequence
+  EXPECT_EQ(bad, "a\xEF\xBF\xBD b\xEF\xBF\xBD\xEF\xBF\xBD");
+  EXPECT_EQ(valid_utf8("\xC0\xAF"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // overlong '/'
+  EXPECT_EQ(valid_utf8("\xED\xA0\x80").find("\xED"), std::string::npos);  // surrogate
+  EXPECT_EQ(valid_utf8("line\nbreak\t"), "line break ");
+}
+
 TEST(PlotLegend, PicksTheEmptiestCorner) {
   const Box box{{0.0, 10.0}, {0.0, 10.0}};
   // A line across the top: the legend goes to a bottom corner.

@@ -21,7 +21,8 @@ struct Image {
   std::vector<std::uint8_t> rgba;  // row-major, 4 bytes a pixel
   std::array<int, 3> at(int x, int y) const {
     const auto* p = &rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
-                           static_cast<std::size_t>(x)) * 4];
+                           static_cast<std::size_t>(x)) *
+                          4];
     return {p[0], p[1], p[2]};
   }
 };
@@ -49,7 +50,8 @@ std::array<int, 4> bbox(const Image& im, Pred pred, int y_from = 0, int y_to = -
   std::array<int, 4> b = {im.w, im.h, -1, -1};
   for (int y = y_from; y < (y_to < 0 ? im.h : y_to); ++y)
     for (int x = 0; x < im.w; ++x)
-      if (pred(im.at(x, y))) b = {std::min(b[0], x), std::min(b[1], y), std::max(b[2], x), std::max(b[3], y)};
+      if (pred(im.at(x, y)))
+        b = {std::min(b[0], x), std::min(b[1], y), std::max(b[2], x), std::max(b[3], y)};
   return b;
 }
 

@@ -61,7 +61,7 @@ TEST(RecordEventLog, RejectsReservedFieldsNonObjectsAndBadTimes) {
   EXPECT_THROW(log.append(0, ""), std::invalid_argument);
   EXPECT_EQ(log.size(), 1u);
   log.close();
-  EXPECT_EQ(slurp(dir / "events.jsonl"), "{\"t\":0,\"kind\":\"plain\",\"a\":2,\"b\":1}\n");
+  EXPECT_EQ(slurp(dir / "events.jsonl"), "{\"t\":0.0,\"kind\":\"plain\",\"a\":2,\"b\":1}\n");
 }
 
 TEST(RecordEventLog, AppendsFromManyThreadsKeepWholeLines) {
