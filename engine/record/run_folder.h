@@ -41,6 +41,12 @@ class RunFolder {
   // existing non-empty one (or a file) is refused with InputError.
   static RunFolder create_exact(const std::filesystem::path& dir);
 
+  // One owner per folder: two copies would each rewrite the same manifest.
+  RunFolder(RunFolder&&) = default;
+  RunFolder& operator=(RunFolder&&) = default;
+  RunFolder(const RunFolder&) = delete;
+  RunFolder& operator=(const RunFolder&) = delete;
+
   const std::filesystem::path& dir() const { return dir_; }
   std::string name() const { return dir_.filename().string(); }
   std::filesystem::path file(std::string_view name) const { return dir_ / name; }

@@ -37,7 +37,8 @@ class WriterThread final : public RowWriter {
   // Opens the inner writers on the calling thread (so "cannot create file" surfaces here),
   // allocates the ring, and starts the thread.
   void open(const std::vector<SignalInfo>& signals) override;
-  // Copies the row into the ring; no allocation. Throws RunError once an inner writer has failed.
+  // Copies the row into the ring; no allocation. Called from one thread (the control loop).
+  // Throws RunError once an inner writer has failed.
   void write(const RowView& row) override;
   // Drains the ring, joins the thread, then closes the inner writers (renaming their files).
   void close() override;

@@ -7,6 +7,7 @@
 
 #include "record/csv_writer.h"
 #include "record/hdf5_writer.h"
+#include "record/signal_files.h"
 #include "record/signal_registry.h"
 #include "record/signal_table.h"
 #include "record/writer_thread.h"
@@ -136,4 +137,22 @@ TEST(RecordCsvWriter, RegistryRunGivesTheSameTableInCsvAndHdf5) {
   EXPECT_EQ(pressure.time[1], 5 * 0.001);
   EXPECT_EQ(pressure.value[1], 1e5 + 5);
   EXPECT_EQ(csv.column("leg.RF.alpha.q").values[17], std::sin(17 * 0.01));
+}
+
+TEST(RecordCsvWriter, AttachSignalFilesWiresTheChosenFormats) {
+  TempDir dir;
+  SignalRegistry reg;
+  const SignalId a = reg.add("a", "m");
+  auto& writer = attach_signal_files(reg, dir.path(), {.csv = true, .hdf5 = true, .queue_rows = 4});
+  reg.freeze();
+  for (int tick = 0; tick < 10; ++tick) {
+    reg.set(a, tick);
+    reg.sample(tick, tick * 0.5);
+  }
+  reg.close();
+  EXPECT_EQ(writer.stats().rows_written, 10u);
+  EXPECT_EQ(SignalTable::read(dir / "signals.csv").column("a").values[9], 9);
+  EXPECT_EQ(SignalTable::read(dir / "signals.h5").column("a").values[9], 9);
+  SignalRegistry none;
+  EXPECT_THROW(attach_signal_files(none, dir.path(), {.csv = false, .hdf5 = false}), std::invalid_argument);
 }
