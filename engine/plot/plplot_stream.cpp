@@ -20,8 +20,13 @@ namespace {
 // PLplot is one process-wide state machine; every call into it happens under this lock.
 std::mutex g_plplot_mutex;
 thread_local bool t_rendering = false;  // to refuse re-entry instead of self-deadlocking
-// Streams abandoned after a PLplot exit (see below); PLplot has 100 stream slots.
+// Streams abandoned after a PLplot exit (see below); PLplot has 100 stream slots. They are
+// kept here, never destroyed, so the retention is deliberate and visible (not a leak).
 int g_abandoned_streams = 0;
+std::vector<plstream*>& abandoned_streams() {
+  static auto* v = new std::vector<plstream*>();  // never destroyed: ending them is unsafe
+  return *v;
+}
 constexpr int kMaxAbandoned = 50;
 
 // Thrown by the exit handler. PLplot calls exit() once its exit handler returns, so the
@@ -186,7 +191,7 @@ void render_to_file(FileKind kind, const std::filesystem::path& path, int width_
     // again inside a destructor (std::terminate), so it is abandoned instead.
     if (file) std::fclose(file);
     if (s) close_held_file(*s);  // a plain getter: safe even on a broken stream
-    (void)s.release();
+    abandoned_streams().push_back(s.release());
     ++g_abandoned_streams;
     remove_quietly(partial);
     throw RunError("PLplot error writing " + path.string() + ": " + e.message);

@@ -49,7 +49,7 @@ TEST(ForwardKinematics, MatchesTheAppendixCodeOnEveryLeg) {
     std::vector<double> q;
     for (double d : c.q_deg) q.push_back(deg(d));
     const auto qe = model::to_engine(leg, q, model::AngleConvention::Yobotics);
-    const auto foot = kinematics::foot_position(leg, qe) / kIn;
+    const model::Vector3d foot = kinematics::foot_position(leg, qe) / kIn;  // not auto: an Eigen expression would dangle
     SCOPED_TRACE(c.leg);
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(foot(a), c.foot_in[static_cast<std::size_t>(a)], 2e-4);
     // The full pose and the fast path agree exactly.
