@@ -6,7 +6,7 @@ cd "$root"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 out="$("$exe" fk --robot scenarios/robots/robot5.yaml --leg RF --angles "gamma=-30deg beta=-50deg alpha=30deg cf=10deg ft=0deg")"
-echo "$out" | grep -q "foot (BC frame)" || fail "fk text output: $out"
+grep -q "foot (BC frame)" <<<"$out" || fail "fk text output: $out"
 json="$("$exe" fk --robot scenarios/robots/robot5.yaml --leg RR --angles "beta=0deg cf=0deg ft=0deg" --convention yobotics --json)"
 python3 - "$json" <<'PY'
 import json, sys
@@ -21,7 +21,7 @@ PY
 
 for cmd in "" run fk validate resolve schema plot; do
   h="$("$exe" $cmd --help)"
-  echo "$h" | grep -q "Example" || fail "'blaberus $cmd --help' shows no example"
+  grep -q "Example" <<<"$h" || fail "'blaberus $cmd --help' shows no example"
 done
 
 expect2() {
@@ -29,10 +29,10 @@ expect2() {
   [ "$rc" -eq 2 ] || fail "expected exit 2 from '$*', got $rc: $o"
   echo "$o"
 }
-expect2 fk --leg RF --angles "gamma=-30deg beta=-50deg" | grep -q "no angle given for joint alpha" || fail "missing joint not named"
-expect2 fk --leg RF --angles "gamma=-30 beta=-50deg alpha=30deg cf=10deg ft=0deg" | grep -q "has no unit" || fail "bare number accepted"
-expect2 fk --leg XX --angles "beta=0deg" | grep -q "unknown leg 'XX'" || fail "unknown leg not named"
+o="$(expect2 fk --leg RF --angles "gamma=-30deg beta=-50deg")"; grep -q "no angle given for joint alpha" <<<"$o" || fail "missing joint not named: $o"
+o="$(expect2 fk --leg RF --angles "gamma=-30 beta=-50deg alpha=30deg cf=10deg ft=0deg")"; grep -q "has no unit" <<<"$o" || fail "bare number accepted: $o"
+o="$(expect2 fk --leg XX --angles "beta=0deg")"; grep -q "unknown leg 'XX'" <<<"$o" || fail "unknown leg not named: $o"
 expect2 run no/such/file.yaml >/dev/null
-expect2 fk --leg RF --angles "gamma=0deg beta=0deg alpha=0deg cf=0deg ft=0deg" --set robot.legs.front.femur=5deg | grep -q "expected length" || fail "wrong-unit --set accepted"
+o="$(expect2 fk --leg RF --angles "gamma=0deg beta=0deg alpha=0deg cf=0deg ft=0deg" --set robot.legs.front.femur=5deg)"; grep -q "expected length" <<<"$o" || fail "wrong-unit --set accepted: $o"
 "$exe" validate scenarios/*.yaml >/dev/null || fail "a shipped scenario does not validate"
 echo "fk_and_help: all checks passed"

@@ -10,9 +10,9 @@ mkdir -p "$tmp/run"
   for i in $(seq 0 50); do echo "$i,$(( i % 7 )),$(( i % 5 )),$(( i % 3 ))"; done
 } > "$tmp/run/signals.csv"
 out="$("$exe" plot "$tmp/run" --signal 'leg.RF.*.q')"
-echo "$out" | grep -q "2 signal(s) drawn" || fail "expected the two RF signals: $out"
+grep -q "2 signal(s) drawn" <<<"$out" || fail "expected the two RF signals: $out"
 [ -s "$tmp/run/figures/plot_leg.RF._.q.png" ] || fail "no PNG: $(ls -R "$tmp/run")"
-head -c 8 "$tmp/run/figures/plot_leg.RF._.q.png" | od -An -c | grep -q "P   N   G" || fail "not a PNG"
+sig="$(head -c 8 "$tmp/run/figures/plot_leg.RF._.q.png" | od -An -c)"; grep -q "P   N   G" <<<"$sig" || fail "not a PNG: $sig"
 set +e; o="$("$exe" plot "$tmp/run" --signal 'leg.XX.*' 2>&1)"; rc=$?; set -e
 [ "$rc" -eq 2 ] || fail "no match should be exit 2, got $rc: $o"
 echo "plot_command: all checks passed"

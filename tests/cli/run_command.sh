@@ -35,7 +35,7 @@ PY
 before="$(cd "$tmp/run1" && find . -type f -exec md5sum {} + | sort)"
 set +e; out="$("$exe" run scenarios/workspace_rear.yaml --out "$tmp/run1" 2>&1)"; rc=$?; set -e
 [ "$rc" -eq 2 ] || fail "expected exit 2 for a non-empty --out, got $rc: $out"
-echo "$out" | grep -q "not empty" || fail "message does not say the folder is not empty: $out"
+grep -q "not empty" <<<"$out" || fail "message does not say the folder is not empty: $out"
 after="$(cd "$tmp/run1" && find . -type f -exec md5sum {} + | sort)"
 [ "$before" = "$after" ] || fail "refused run changed the existing folder"
 
