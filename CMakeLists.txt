@@ -18,7 +18,10 @@ option(BLABERUS_BENCH "Build the benchmarks" ON)
 # Warnings for our code only; third-party headers come in as SYSTEM.
 add_library(blaberus_warnings INTERFACE)
 target_compile_options(blaberus_warnings INTERFACE -Wall -Wextra -Wpedantic
-  $<$<BOOL:${BLABERUS_WERROR}>:-Werror>)
+  $<$<BOOL:${BLABERUS_WERROR}>:-Werror>
+  # GCC 12 at -O2 reports false positives inside libstdc++'s std::string for ordinary string
+  # concatenation and brace-initialised structs holding strings (GCC bugs 105329, 105651).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-maybe-uninitialized>)
 if(BLABERUS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -46,4 +49,7 @@ add_subdirectory(engine)
 if(BLABERUS_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(BLABERUS_BENCH)
+  add_subdirectory(tests/bench)
 endif()

@@ -48,7 +48,7 @@ std::optional<UnitDef> parse_unit_factor(std::string_view f) {
   if (auto caret = f.find('^'); caret != std::string_view::npos) {
     const auto exp = f.substr(caret + 1);
     auto [p, ec] = std::from_chars(exp.data(), exp.data() + exp.size(), power);
-    if (ec != std::errc{} || p != exp.data() + exp.size()) return std::nullopt;
+    if (ec != std::errc{} || p != exp.data() + exp.size() || power < -12 || power > 12) return std::nullopt;  // bounded: Dim exponents are int
     f = f.substr(0, caret);
   }
   for (const auto& u : unit_table()) {

@@ -2,7 +2,9 @@
 // cloud, its extents, a reachable-cell count, slice stance lengths and the seed's projection
 // figures (figures 10-20).
 #include <fmt/format.h>
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <unordered_set>
 
 #include "common/atomic_file.h"
 #include "kinematics/workspace.h"
@@ -74,13 +76,21 @@ std::vector<std::filesystem::path> write_projections(TaskContext& ctx, const std
     f.legend = false;
     plot::Series s;
     s.label = "foot positions";
+    // Many poses land on the same spot of a projection; one point per 0.1 in cell draws the
+    // same picture and keeps the SVG/PDF a size a paper can take (160k points made 66 MB).
+    constexpr double kCell = 0.1;
+    std::unordered_set<std::uint64_t> seen;
     s.style = plot::Series::Style::Points;
     s.width = 0.6;  // tens of thousands of points: small markers show the shape
     s.x.reserve(cloud.size());
     s.y.reserve(cloud.size());
     for (const auto& c : cloud) {
-      s.x.push_back(c(p.a) / kIn);
-      s.y.push_back(c(p.b) / kIn);
+      const double u = c(p.a) / kIn, v = c(p.b) / kIn;
+      const auto key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(u / kCell)))) << 32) |
+                       static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(v / kCell)));
+      if (!seen.insert(key).second) continue;
+      s.x.push_back(u);
+      s.y.push_back(v);
     }
     f.series.push_back(std::move(s));
     const std::string stem = fmt::format("workspace_{}_{}", leg, p.name);
