@@ -30,8 +30,7 @@ void run(const RunArgs& a) {
   for (const auto& s : a.sets) overrides.push_back(dsl::parse_override(s));
   // Everything that can be wrong with the input is found before a run folder exists.
   const auto loaded = dsl::load_scenario(a.scenario, overrides);
-  const auto model = model::compile_model(loaded.scenario.robot, tasks::requested_rom(loaded.scenario), &loaded.sources);
-  tasks::validate_task(loaded, model);
+  const auto model = tasks::compile_and_validate(loaded);
 
   auto run = a.out.empty() ? record::RunFolder::create_new(a.output_root, loaded.scenario.name)
                            : record::RunFolder::create_exact(a.out);

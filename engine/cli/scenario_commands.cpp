@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "dsl/scenario.h"
 #include "model/model.h"
+#include "tasks/task.h"
 
 namespace blaberus::cli {
 namespace {
@@ -25,9 +26,7 @@ std::vector<dsl::Override> overrides(const std::vector<std::string>& sets) {
 // Loads, types and compiles the model, so "valid" means the run would start.
 dsl::LoadedScenario check(const std::string& file, const std::vector<dsl::Override>& o) {
   auto loaded = dsl::load_scenario(file, o);
-  const auto& s = loaded.scenario;
-  const std::string rom = s.task == dsl::TaskKind::Workspace ? s.workspace.rom : "";
-  model::compile_model(s.robot, rom, &loaded.sources);
+  tasks::compile_and_validate(loaded);
   return loaded;
 }
 

@@ -91,12 +91,12 @@ class Parser {
   }
 
   Quantity unary() {
-    if (eat('-')) {
-      Quantity q = unary();
-      q.si = -q.si;
-      return q;
-    }
-    return primary();
+    // Count signs in a loop: "- - - ... 1" must not recurse once per sign.
+    bool negative = false;
+    while (eat('-')) negative = !negative;
+    Quantity q = primary();
+    if (negative) q.si = -q.si;
+    return q;
   }
 
   Quantity primary() {

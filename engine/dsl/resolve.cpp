@@ -23,7 +23,8 @@ fs::path canonical_or_self(const fs::path& p) {
   return ec ? p : c;
 }
 
-Node load_file(const fs::path& file, std::vector<fs::path>& stack);
+// `from` is where the file was named (an extends entry, a robot key), for cycle errors.
+Node load_file(const fs::path& file, std::vector<fs::path>& stack, const SourceLoc& from = {});
 
 // A `robot: path.yaml` reference becomes the robot file's tree, resolved relative to `dir`.
 void inline_robot_reference(Node& doc, const fs::path& dir, std::vector<fs::path>& stack) {
@@ -33,16 +34,16 @@ void inline_robot_reference(Node& doc, const fs::path& dir, std::vector<fs::path
   std::error_code ec;
   if (!fs::is_regular_file(ref, ec))
     fail(robot->loc, "robot", "robot file '" + robot->scalar + "' not found", "looked for " + ref.string());
-  *robot = load_file(ref, stack);
+  *robot = load_file(ref, stack, robot->loc);
 }
 
-Node load_file(const fs::path& file, std::vector<fs::path>& stack) {
+Node load_file(const fs::path& file, std::vector<fs::path>& stack, const SourceLoc& from) {
   const fs::path canon = canonical_or_self(file);
   for (const auto& s : stack)
     if (s == canon) {
       std::string chain;
       for (const auto& x : stack) chain += x.filename().string() + " -> ";
-      fail({file.string(), 0, 0}, "extends", "cyclic extends: " + chain + file.filename().string());
+      fail(from.line > 0 ? from : SourceLoc{file.string(), 0, 0}, "extends", "cyclic extends: " + chain + file.filename().string());
     }
   if (stack.size() > 32) fail({file.string(), 0, 0}, "extends", "extends chain is deeper than 32 files");
   stack.push_back(canon);
@@ -67,7 +68,7 @@ Node load_file(const fs::path& file, std::vector<fs::path>& stack) {
       const fs::path ref = dir / b->scalar;
       std::error_code ec;
       if (!fs::is_regular_file(ref, ec)) fail(b->loc, "extends", "file '" + b->scalar + "' not found", "looked for " + ref.string());
-      merge_into(merged, load_file(ref, stack));
+      merge_into(merged, load_file(ref, stack, b->loc));
     }
     doc.erase("extends");
   }
@@ -131,11 +132,11 @@ void apply_override(Node& root, const Override& o) {
 // ${name} lookup through the enclosing params blocks, innermost first.
 class ParamScope {
  public:
-  void push(const Node* params) { scopes_.push_back(params); }
+  void push(Node* params) { scopes_.push_back(params); }
   void pop() { scopes_.pop_back(); }
-  const Node* find(const std::string& name) const {
+  Node* find(const std::string& name) const {
     for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
-      const Node* cur = *it;
+      Node* cur = *it;
       for (const auto& part : split(name, '.')) {
         cur = cur && cur->is_map() ? cur->find(part) : nullptr;
       }
@@ -145,19 +146,18 @@ class ParamScope {
   }
 
  private:
-  std::vector<const Node*> scopes_;
+  std::vector<Node*> scopes_;
 };
 
 class Evaluator {
  public:
   void run(Node& n, const std::string& path) {
-    const Node* params = n.is_map() ? n.find("params") : nullptr;
+    Node* params = n.is_map() ? n.find("params") : nullptr;
     if (params) {
       if (!params->is_map()) fail(params->loc, join(path, "params"), "expected a mapping of parameter names to values");
       scope_.push(params);
-      // Parameters themselves may be expressions over earlier-resolved parameters.
-      Node* p = n.find("params");
-      for (auto& [k, v] : p->fields) resolve_node(v, join(join(path, "params"), k));
+      // Parameters may be expressions over other parameters, in any order.
+      for (auto& [k, v] : params->fields) resolve_node(v, join(join(path, "params"), k));
     }
     if (n.is_map()) {
       for (auto& [k, v] : n.fields)
@@ -181,15 +181,10 @@ class Evaluator {
     }
     if (n.quoted || !looks_like_expression(n.scalar)) return;
     if (const std::string ref = sole_reference(n.scalar); !ref.empty()) {
-      const Node* target = lookup_node(ref, n.loc, path);
+      Node* target = lookup_param(ref, n.loc, path);
       const SourceLoc keep = n.loc;
-      if (target->is_scalar() && looks_like_expression(target->scalar)) {
-        n.scalar = target->scalar;
-        resolve_node(n, path);
-      } else {
-        n = *target;
-        n.loc = keep;
-      }
+      n = *target;
+      n.loc = keep;
       active_.pop_back();
       return;
     }
@@ -201,27 +196,27 @@ class Evaluator {
     }
   }
 
-  const Node* lookup_node(const std::string& name, const SourceLoc& loc, const std::string& path) {
+  // The parameter `name`, resolved in place the first time it is referenced, so that every
+  // parameter is evaluated once however often it is used (no exponential re-evaluation).
+  // Leaves `name` on the active stack; the caller pops it.
+  Node* lookup_param(const std::string& name, const SourceLoc& loc, const std::string& path) {
     for (const auto& a : active_)
       if (a == name) fail(loc, path, "parameter '" + name + "' refers to itself (cyclic ${...} references)");
-    const Node* target = scope_.find(name);
+    Node* target = scope_.find(name);
     if (!target) fail(loc, path, "unknown parameter '${" + name + "}'", "define it under a 'params:' block");
     active_.push_back(name);
+    if (active_.size() > 256) fail(loc, path, "parameter references nest deeper than 256");
+    resolve_node(*target, "params." + name);
     return target;
   }
 
   Quantity lookup_quantity(const std::string& name, const SourceLoc& loc, const std::string& path) {
-    const Node* target = lookup_node(name, loc, path);
+    const Node* target = lookup_param(name, loc, path);
     if (!target->is_scalar()) fail(loc, path, "parameter '" + name + "' is " + target->kind_name() + ", not a number");
     Quantity q;
     try {
-      if (looks_like_expression(target->scalar)) {
-        q = evaluate_expression(target->scalar, [&](const std::string& inner) { return lookup_quantity(inner, target->loc, path); });
-      } else {
-        q = parse_quantity(target->scalar);
-      }
+      q = parse_quantity(target->scalar);
     } catch (const std::invalid_argument& e) {
-      active_.pop_back();
       fail(target->loc, path, "parameter '" + name + "': " + e.what());
     }
     active_.pop_back();

@@ -68,7 +68,7 @@ SourceLoc loc_of(const YAML::Mark& m, const std::string& file) {
 
 // Aliases can make a small file expand into a huge tree ("billion laughs"), so the number of
 // nodes is bounded as well as the depth.
-constexpr std::size_t kMaxNodes = 2'000'000;
+constexpr std::size_t kMaxNodes = 500'000;  // a robot file has about 2,000
 
 Node convert(const YAML::Node& y, const std::string& file, std::vector<Diagnostic>& diags, int depth,
              std::size_t& nodes) {
@@ -80,7 +80,7 @@ Node convert(const YAML::Node& y, const std::string& file, std::vector<Diagnosti
   }
   if (++nodes > kMaxNodes) {
     if (nodes == kMaxNodes + 1)
-      diags.push_back({n.loc, "", "document expands to more than 2,000,000 nodes (aliases?)", ""});
+      diags.push_back({n.loc, "", "document expands to more than 500,000 nodes (aliases?)", ""});
     return n;
   }
   if (y.Tag() != "?" && y.Tag() != "!" && !y.Tag().empty() && y.Tag().rfind("tag:yaml.org", 0) != 0)
@@ -124,9 +124,37 @@ Node convert(const YAML::Node& y, const std::string& file, std::vector<Diagnosti
 
 }  // namespace
 
+// Where the first byte that is not UTF-8 sits (line, column), or {0, 0} if all of it is.
+std::pair<int, int> first_invalid_utf8(const std::string& t) {
+  int line = 1, col = 1;
+  for (std::size_t i = 0; i < t.size();) {
+    const auto c = static_cast<unsigned char>(t[i]);
+    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (n == 0 || i + n > t.size()) return {line, col};
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(t[i + k]) >> 6) != 0x2) return {line, col};
+    // Overlong forms and surrogates are not text either.
+    const unsigned cp = n == 1 ? c : n == 2 ? ((c & 0x1fu) << 6) | (t[i + 1] & 0x3f)
+                                 : n == 3 ? ((c & 0x0fu) << 12) | ((t[i + 1] & 0x3fu) << 6) | (t[i + 2] & 0x3f)
+                                          : ((c & 0x07u) << 18) | ((t[i + 1] & 0x3fu) << 12) | ((t[i + 2] & 0x3fu) << 6) | (t[i + 3] & 0x3f);
+    if ((n == 2 && cp < 0x80) || (n == 3 && (cp < 0x800 || (cp >= 0xd800 && cp <= 0xdfff))) || (n == 4 && (cp < 0x10000 || cp > 0x10ffff)))
+      return {line, col};
+    if (c == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+    i += n;
+  }
+  return {0, 0};
+}
+
 Node parse_yaml(const std::string& text, const std::string& file) {
   if (text.find('\0') != std::string::npos)
     throw InputError({{{file, 0, 0}, "", "file contains NUL bytes; a scenario file is YAML text", ""}});
+  if (const auto [l, c] = first_invalid_utf8(text); l > 0)
+    throw InputError({{{file, l, c}, "", "file is not UTF-8 text (invalid byte sequence here)", "save it as UTF-8"}});
   YAML::Node root;
   try {
     root = YAML::Load(text);

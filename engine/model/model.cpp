@@ -210,7 +210,8 @@ std::string fingerprint(const Model& m) {
 
 }  // namespace
 
-Model compile_model(const dsl::RobotConfig& cfg, const std::string& rom_set, const dsl::SourceMap* sources) {
+Model compile_model(const dsl::RobotConfig& cfg, const std::string& rom_set, const dsl::SourceMap* sources,
+                    const std::string& rom_key) {
   Compiler c{cfg, sources, {}};
   Model m;
   m.name = cfg.name;
@@ -221,7 +222,7 @@ Model compile_model(const dsl::RobotConfig& cfg, const std::string& rom_set, con
   if (!cfg.rom.count(m.rom_set)) {
     std::string known;
     for (const auto& k : m.rom_sets) known += (known.empty() ? "" : ", ") + k;
-    c.error(rom_set.empty() ? "robot.default_rom" : "rom", "no ROM set named '" + m.rom_set + "'", "sets in the robot file: " + known);
+    c.error(rom_set.empty() ? "robot.default_rom" : (rom_key.empty() ? "rom" : rom_key), "no ROM set named '" + m.rom_set + "'", "sets in the robot file: " + known);
     throw InputError(std::move(c.diags));
   }
   int first = 0;

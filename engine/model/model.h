@@ -86,8 +86,9 @@ inline constexpr const char* kAngleConventionId = "blaberus-robot5-ch8-v1";
 // inconsistencies (vectors that disagree with the seed's tables, a ROM set missing a joint,
 // min > max) are InputError naming the key; `sources` (key path -> file:line) makes them point
 // at the file.
+// `rom_key` is the key path that named `rom_set` (e.g. "workspace.rom"), for the error location.
 Model compile_model(const dsl::RobotConfig& cfg, const std::string& rom_set = "",
-                    const dsl::SourceMap* sources = nullptr);
+                    const dsl::SourceMap* sources = nullptr, const std::string& rom_key = "");
 
 Matrix3d rotation(Axis axis, double angle);
 

@@ -20,9 +20,15 @@ struct TaskContext {
 
 // The ROM set a scenario's task asks for ("" = the robot's default).
 std::string requested_rom(const dsl::Scenario& s);
+// The key path that names it ("workspace.rom"), for error locations.
+std::string requested_rom_key(const dsl::Scenario& s);
 
 // Checks what the model compile cannot (legs named by the task exist, ...). InputError if not.
 void validate_task(const dsl::LoadedScenario& loaded, const model::Model& model);
+
+// Compiles the scenario's model (with the ROM set its task asks for) and checks the task against
+// it: everything that can be wrong with the input, found before a run folder exists.
+model::Model compile_and_validate(const dsl::LoadedScenario& loaded);
 
 // Runs the scenario's task. Returns false if it stopped early because `stop` was set.
 bool run_task(TaskContext& ctx);
