@@ -30,6 +30,22 @@ static std::string join(const std::vector<Diagnostic>& d) {
 InputError::InputError(std::vector<Diagnostic> diags)
     : std::runtime_error(join(diags)), diags_(std::move(diags)) {}
 
+// Built field by field and out of line: brace-initialising a vector<Diagnostic> in every caller
+// is what makes GCC 12 warn falsely (-Wmaybe-uninitialized) at -O2.
+static std::vector<Diagnostic> one(SourceLoc loc, std::string key_path, std::string message, std::string hint) {
+  Diagnostic d;
+  d.loc = std::move(loc);
+  d.key_path = std::move(key_path);
+  d.message = std::move(message);
+  d.hint = std::move(hint);
+  std::vector<Diagnostic> v;
+  v.push_back(std::move(d));
+  return v;
+}
+
+InputError::InputError(SourceLoc loc, std::string key_path, std::string message, std::string hint)
+    : InputError(one(std::move(loc), std::move(key_path), std::move(message), std::move(hint))) {}
+
 InputError::InputError(const std::string& message)
     : std::runtime_error(message), diags_{Diagnostic{{}, "", message, ""}} {}
 

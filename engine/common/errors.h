@@ -28,6 +28,8 @@ struct Diagnostic {
 class InputError : public std::runtime_error {
  public:
   explicit InputError(std::vector<Diagnostic> diags);
+  // One located problem: the common case.
+  InputError(SourceLoc loc, std::string key_path, std::string message, std::string hint = {});
   explicit InputError(const std::string& message);
   const std::vector<Diagnostic>& diagnostics() const { return diags_; }
 

@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 namespace {
 
 [[noreturn]] void fail(const SourceLoc& loc, const std::string& path, const std::string& msg, const std::string& hint = {}) {
-  throw InputError({{loc, path, msg, hint}});
+  throw InputError(loc, path, msg, hint);
 }
 
 fs::path canonical_or_self(const fs::path& p) {

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "common/errors.h"
-#include "record/input_error.h"
+#include "common/errors.h"
 
 namespace blaberus::record {
 
@@ -67,13 +67,13 @@ std::vector<nlohmann::ordered_json> read_events(const std::filesystem::path& pat
     start = nl == std::string::npos ? text.size() : nl + 1;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     const std::string file = path.string();
-    if (line.empty()) throw input_error_at(file, line_no, 1, "", "empty line in an event log");
+    if (line.empty()) throw InputError(SourceLoc{file, line_no, 1}, "", "empty line in an event log");
     auto event = nlohmann::ordered_json::parse(line, nullptr, /*allow_exceptions=*/false);
     if (event.is_discarded())
-      throw input_error_at(file, line_no, 1, "", "not a JSON object", "each line holds one {\"t\":..., \"kind\":...}");
+      throw InputError(SourceLoc{file, line_no, 1}, "", "not a JSON object", "each line holds one {\"t\":..., \"kind\":...}");
     if (!event.is_object() || !event.contains("t") || !event["t"].is_number() || !event.contains("kind") ||
         !event["kind"].is_string())
-      throw input_error_at(file, line_no, 1, "", "an event needs a number \"t\" and a string \"kind\"");
+      throw InputError(SourceLoc{file, line_no, 1}, "", "an event needs a number \"t\" and a string \"kind\"");
     events.push_back(std::move(event));
   }
   return events;

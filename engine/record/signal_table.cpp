@@ -12,7 +12,7 @@
 
 #include "common/errors.h"
 #include "common/text.h"
-#include "record/input_error.h"
+#include "common/errors.h"
 #include "record/signal_name.h"
 
 namespace blaberus::record {
@@ -25,7 +25,7 @@ struct CsvSource {
   std::string file;
   [[noreturn]] void fail(int line, std::size_t column, const std::string& message,
                          const std::string& hint = {}) const {
-    throw input_error_at(file, line, static_cast<int>(column), "", message, hint);
+    throw InputError(SourceLoc{file, line, static_cast<int>(column)}, "", message, hint);
   }
 };
 
@@ -153,14 +153,14 @@ SignalTable SignalTable::read(const std::filesystem::path& file_or_run) {
     for (const char* name : {"signals.csv.partial", "signals.h5.partial"})
       if (fs::exists(file_or_run / name, ec))
         hint = fmt::format("the run did not finish; '{}' holds what it wrote", (file_or_run / name).string());
-    throw input_error_at(file_or_run.string(), 0, 0, "", "no signals.csv or signals.h5 here", hint);
+    throw InputError(SourceLoc{file_or_run.string(), 0, 0}, "", "no signals.csv or signals.h5 here", hint);
   }
   const fs::path base = is_partial(file_or_run) ? file_or_run.stem() : file_or_run.filename();
   const auto ext = base.extension();
   if (ext == ".csv") return read_csv(file_or_run);
   if (ext == ".h5" || ext == ".hdf5") return read_hdf5(file_or_run);
   if (!fs::exists(file_or_run, ec)) throw InputError(fmt::format("no such file or run folder '{}'", file_or_run.string()));
-  throw input_error_at(file_or_run.string(), 0, 0, "", "not a signal file", "expected .csv or .h5");
+  throw InputError(SourceLoc{file_or_run.string(), 0, 0}, "", "not a signal file", "expected .csv or .h5");
 }
 
 const SignalColumn* SignalTable::find(std::string_view name) const {
@@ -174,7 +174,7 @@ const SignalColumn& SignalTable::column(std::string_view name) const {
   std::vector<std::string> names;
   for (const auto& c : columns_) names.push_back(c.name);
   const std::string near = closest_match(name, names);
-  throw input_error_at(source_.string(), 0, 0, std::string(name), "no such signal in this file",
+  throw InputError(SourceLoc{source_.string(), 0, 0}, std::string(name), "no such signal in this file",
                        near.empty() ? "" : "did you mean '" + near + "'?");
 }
 
@@ -193,7 +193,7 @@ std::vector<const SignalColumn*> SignalTable::select(std::string_view pattern) c
   std::vector<std::string> names;
   for (const auto& c : columns_) names.push_back(c.name);
   const std::string near = closest_match(pattern, names);
-  throw input_error_at(source_.string(), 0, 0, std::string(pattern), "no signal matches this pattern",
+  throw InputError(SourceLoc{source_.string(), 0, 0}, std::string(pattern), "no signal matches this pattern",
                        near.empty() ? "'*' matches within one dot part, '**' across parts"
                                     : "did you mean '" + near + "'?");
 }

@@ -10,7 +10,7 @@
 
 #include "common/errors.h"
 #include "record/hdf5_util.h"
-#include "record/input_error.h"
+#include "common/errors.h"
 #include "record/signal_name.h"
 #include "record/signal_table.h"
 
@@ -20,7 +20,7 @@ namespace {
 struct H5Source {
   std::string file;
   [[noreturn]] void fail(const std::string& message, const std::string& key = {}) const {
-    throw input_error_at(file, 0, 0, key, message);
+    throw InputError(SourceLoc{file, 0, 0}, key, message);
   }
 };
 

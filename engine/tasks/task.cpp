@@ -2,16 +2,9 @@
 
 namespace blaberus::tasks {
 
-std::string requested_rom(const dsl::Scenario& s) {
+RomRequest requested_rom(const dsl::Scenario& s) {
   switch (s.task) {
-    case dsl::TaskKind::Workspace: return s.workspace.rom;
-  }
-  return {};
-}
-
-std::string requested_rom_key(const dsl::Scenario& s) {
-  switch (s.task) {
-    case dsl::TaskKind::Workspace: return "workspace.rom";
+    case dsl::TaskKind::Workspace: return {s.workspace.rom, "workspace.rom"};
   }
   return {};
 }
@@ -23,8 +16,8 @@ void validate_task(const dsl::LoadedScenario& loaded, const model::Model& model)
 }
 
 model::Model compile_and_validate(const dsl::LoadedScenario& loaded) {
-  const auto& s = loaded.scenario;
-  auto m = model::compile_model(s.robot, requested_rom(s), &loaded.sources, requested_rom_key(s));
+  const auto rom = requested_rom(loaded.scenario);
+  auto m = model::compile_model(loaded.scenario.robot, rom.set, &loaded.sources, rom.key);
   validate_task(loaded, m);
   return m;
 }

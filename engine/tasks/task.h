@@ -18,10 +18,13 @@ struct TaskContext {
   const std::atomic<bool>& stop;  // set by SIGINT; a task checks it and returns early
 };
 
-// The ROM set a scenario's task asks for ("" = the robot's default).
-std::string requested_rom(const dsl::Scenario& s);
-// The key path that names it ("workspace.rom"), for error locations.
-std::string requested_rom_key(const dsl::Scenario& s);
+// The ROM set a scenario's task asks for ("" = the robot's default) and the key path that
+// names it ("workspace.rom"), for error locations.
+struct RomRequest {
+  std::string set;
+  std::string key;
+};
+RomRequest requested_rom(const dsl::Scenario& s);
 
 // Checks what the model compile cannot (legs named by the task exist, ...). InputError if not.
 void validate_task(const dsl::LoadedScenario& loaded, const model::Model& model);

@@ -39,15 +39,16 @@ struct LegResult {
 };
 
 void write_cloud_csv(const std::filesystem::path& path, const model::LegModel& leg,
-                     const std::vector<std::vector<double>>& qs, const std::vector<model::Vector3d>& cloud) {
+                     const std::vector<double>& qs, const std::vector<model::Vector3d>& cloud) {
   AtomicOutput out(path);
   auto& os = out.stream();
   for (const auto& j : leg.joints) os << j << " [rad],";
   os << "x [m],y [m],z [m]\n";
+  const auto dof = static_cast<std::size_t>(leg.dof());
   std::string line;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     line.clear();
-    for (double q : qs[i]) fmt::format_to(std::back_inserter(line), "{},", q);
+    for (std::size_t j = 0; j < dof; ++j) fmt::format_to(std::back_inserter(line), "{},", qs[i * dof + j]);
     fmt::format_to(std::back_inserter(line), "{},{},{}\n", cloud[i].x(), cloud[i].y(), cloud[i].z());
     os << line;
   }
@@ -144,16 +145,16 @@ bool run_workspace(TaskContext& ctx) {
     LegResult r;
     r.leg = name;
     std::vector<model::Vector3d> cloud;
-    std::vector<std::vector<double>> qs;
+    std::vector<double> qs;  // joint angles of pose i at [i * dof, (i + 1) * dof)
     kinematics::ReachableGrid grid(w.grid_cell.si);
     const std::size_t total = kinematics::sweep_size(leg, opt);
     cloud.reserve(total);
-    qs.reserve(total);
+    qs.reserve(total * static_cast<std::size_t>(leg.dof()));
     kinematics::sweep(
         leg, opt,
         [&](const kinematics::WorkspaceSample& s) {
           cloud.push_back(s.foot);
-          qs.push_back(s.q);
+          qs.insert(qs.end(), s.q.begin(), s.q.end());
           r.extents.add(s.foot);
           grid.add(s.foot);
         },
