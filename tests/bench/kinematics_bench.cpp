@@ -26,10 +26,15 @@ std::vector<double> pose(const blaberus::model::LegModel& leg, std::size_t i) {
   return q;
 }
 
-void BM_FootPosition(benchmark::State& state, const char* leg_name) {
-  const auto& leg = robot5().leg(leg_name);
+std::vector<std::vector<double>> poses(const blaberus::model::LegModel& leg) {
   std::vector<std::vector<double>> qs;
   for (std::size_t i = 0; i < 1024; ++i) qs.push_back(pose(leg, i));
+  return qs;
+}
+
+void BM_FootPosition(benchmark::State& state, const char* leg_name) {
+  const auto& leg = robot5().leg(leg_name);
+  const auto qs = poses(leg);
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(blaberus::kinematics::foot_position(leg, qs[i++ & 1023]));
@@ -41,8 +46,7 @@ BENCHMARK_CAPTURE(BM_FootPosition, RR, "RR");
 
 void BM_FullPose(benchmark::State& state) {
   const auto& leg = robot5().leg("RF");
-  std::vector<std::vector<double>> qs;
-  for (std::size_t i = 0; i < 1024; ++i) qs.push_back(pose(leg, i));
+  const auto qs = poses(leg);
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(blaberus::kinematics::forward_kinematics(leg, qs[i++ & 1023]));
