@@ -15,10 +15,11 @@ target_include_directories(blaberus_common PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/g
 blaberus_module(dsl DEPS blaberus_common yaml-cpp)
 blaberus_module(model DEPS blaberus_dsl Eigen3::Eigen)
 blaberus_module(kinematics DEPS blaberus_model)
+blaberus_module(ik DEPS blaberus_kinematics)
 blaberus_module(sim DEPS blaberus_model)
 blaberus_module(record DEPS blaberus_common hdf5::hdf5)
 blaberus_module(plot DEPS blaberus_common PkgConfig::PLPLOT)
-blaberus_module(tasks DEPS blaberus_kinematics blaberus_record blaberus_plot blaberus_sim)
+blaberus_module(tasks DEPS blaberus_kinematics blaberus_ik blaberus_record blaberus_plot blaberus_sim)
 
 add_library(blaberus_engine INTERFACE)
 target_link_libraries(blaberus_engine INTERFACE blaberus_tasks)
