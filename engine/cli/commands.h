@@ -1,5 +1,8 @@
 #pragma once
 #include <CLI/CLI.hpp>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 namespace blaberus::cli {
 
@@ -13,5 +16,16 @@ void add_fk_command(CLI::App& app);
 void add_scenario_commands(CLI::App& app);  // validate, resolve, schema
 void add_run_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_ik_command(CLI::App& app);  // ik solve, ik train
+
+// `blaberus run` as a function (ik train runs its scenario the same way); returns the run folder.
+struct RunArgs {
+  std::string scenario;
+  std::string out;
+  std::string output_root = "output";
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+std::filesystem::path run_scenario(const RunArgs& args);
 
 }  // namespace blaberus::cli

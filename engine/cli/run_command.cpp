@@ -17,15 +17,9 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_sigint(int) { g_stop = true; }
 
-struct RunArgs {
-  std::string scenario;
-  std::string out;
-  std::string output_root = "output";
-  std::vector<std::string> sets;
-  bool quiet = false;
-};
+}  // namespace
 
-void run(const RunArgs& a) {
+std::filesystem::path run_scenario(const RunArgs& a) {
   std::vector<dsl::Override> overrides;
   for (const auto& s : a.sets) overrides.push_back(dsl::parse_override(s));
   // Everything that can be wrong with the input is found before a run folder exists.
@@ -59,9 +53,8 @@ void run(const RunArgs& a) {
     throw RunError(e.what());
   }
   if (!a.quiet) fmt::print("complete: {}/report.md\n", run.dir().string());
+  return run.dir();
 }
-
-}  // namespace
 
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
@@ -72,7 +65,7 @@ void add_run_command(CLI::App& app) {
   c->add_option("--output-root", args->output_root, "where new run folders are made")->capture_default_str();
   c->add_option("--set", args->sets, "override a key: --set key.path=value (repeatable)");
   c->add_flag("--quiet", args->quiet, "print nothing on success");
-  c->callback([args] { run(*args); });
+  c->callback([args] { run_scenario(*args); });
 }
 
 }  // namespace blaberus::cli

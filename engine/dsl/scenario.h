@@ -7,15 +7,17 @@
 #include <string>
 #include <vector>
 
+#include "dsl/ik_config.h"
 #include "dsl/resolve.h"
 #include "dsl/robot_config.h"
 
 namespace blaberus::dsl {
 
-enum class TaskKind { Workspace };
+enum class TaskKind { Workspace, IkGrid, IkTrain, IkValidation };
 template <>
 struct EnumNames<TaskKind> {
-  static constexpr std::array names{std::pair{TaskKind::Workspace, "workspace"}};
+  static constexpr std::array names{std::pair{TaskKind::Workspace, "workspace"}, std::pair{TaskKind::IkGrid, "ik_grid"},
+                                    std::pair{TaskKind::IkTrain, "ik_train"}, std::pair{TaskKind::IkValidation, "ik_validation"}};
 };
 
 enum class BackendKind { Kinematic, Bullet, Hardware };
@@ -89,17 +91,25 @@ struct Scenario {
   std::uint64_t seed = 1;
   RobotConfig robot;
   WorkspaceTaskConfig workspace;
+  IkConfig ik;
+  IkGridTaskConfig ik_grid;
+  IkTrainTaskConfig ik_train;
+  IkValidationTaskConfig ik_validation;
   OutputConfig output;
   template <class A>
   void visit(A& a) {
     a.field("schema_version", schema_version, "scenario language version this file is written for", {.required = true, .min = "1", .max = "1"});
     a.field("name", name, "scenario name (run folders are named after it); default: the file name");
     a.field("description", description, "what the scenario is for");
-    a.field("task", task, "what the scenario does: workspace", {.required = true});
+    a.field("task", task, "what the scenario does: workspace | ik_grid | ik_train | ik_validation", {.required = true});
     a.field("backend", backend, "where it runs: kinematic | bullet | hardware");
     a.field("seed", seed, "random seed; the same seed gives the same numbers");
     a.field("robot", robot, "the robot: a robot file (robots/robot5.yaml) or its contents", {.required = true});
     a.field("workspace", workspace, "settings of the workspace task");
+    a.field("ik", ik, "inverse kinematics: method (nn | mmp), network weights, MMP settings");
+    a.field("ik_grid", ik_grid, "settings of the ik_grid task (reachable-point grids)");
+    a.field("ik_train", ik_train, "settings of the ik_train task (network training)");
+    a.field("ik_validation", ik_validation, "settings of the ik_validation task (the seed's section 3.5)");
     a.field("output", output, "what the run writes");
     a.ignore("params");
   }

@@ -5,6 +5,9 @@ namespace blaberus::tasks {
 RomRequest requested_rom(const dsl::Scenario& s) {
   switch (s.task) {
     case dsl::TaskKind::Workspace: return {s.workspace.rom, "workspace.rom"};
+    case dsl::TaskKind::IkGrid: return {s.ik_grid.rom, "ik_grid.rom"};
+    case dsl::TaskKind::IkTrain: return {s.ik_train.rom, "ik_train.rom"};
+    case dsl::TaskKind::IkValidation: return {s.ik_validation.rom, "ik_validation.rom"};
   }
   return {};
 }
@@ -12,6 +15,9 @@ RomRequest requested_rom(const dsl::Scenario& s) {
 void validate_task(const dsl::LoadedScenario& loaded, const model::Model& model) {
   switch (loaded.scenario.task) {
     case dsl::TaskKind::Workspace: validate_workspace(loaded, model); return;
+    case dsl::TaskKind::IkGrid: validate_ik_grid(loaded, model); return;
+    case dsl::TaskKind::IkTrain: validate_ik_train(loaded, model); return;
+    case dsl::TaskKind::IkValidation: validate_ik_validation(loaded, model); return;
   }
 }
 
@@ -25,6 +31,9 @@ model::Model compile_and_validate(const dsl::LoadedScenario& loaded) {
 bool run_task(TaskContext& ctx) {
   switch (ctx.loaded.scenario.task) {
     case dsl::TaskKind::Workspace: return run_workspace(ctx);
+    case dsl::TaskKind::IkGrid: return run_ik_grid(ctx);
+    case dsl::TaskKind::IkTrain: return run_ik_train(ctx);
+    case dsl::TaskKind::IkValidation: return run_ik_validation(ctx);
   }
   return true;
 }

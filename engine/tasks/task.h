@@ -38,5 +38,14 @@ bool run_task(TaskContext& ctx);
 
 bool run_workspace(TaskContext& ctx);
 void validate_workspace(const dsl::LoadedScenario& loaded, const model::Model& model);
+bool run_ik_grid(TaskContext& ctx);
+void validate_ik_grid(const dsl::LoadedScenario& loaded, const model::Model& model);
+bool run_ik_train(TaskContext& ctx);
+void validate_ik_train(const dsl::LoadedScenario& loaded, const model::Model& model);
+bool run_ik_validation(TaskContext& ctx);
+void validate_ik_validation(const dsl::LoadedScenario& loaded, const model::Model& model);
+
+// Where `blaberus ik train` installs the weights.json an ik_train run writes.
+std::filesystem::path ik_train_install_path(const dsl::LoadedScenario& loaded);
 
 }  // namespace blaberus::tasks

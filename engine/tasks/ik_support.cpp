@@ -1,0 +1,155 @@
+#include "tasks/ik_support.h"
+
+#include <fmt/format.h>
+
+#include "common/atomic_file.h"
+#include "plot/figure.h"
+#include "tasks/figure_formats.h"
+
+namespace blaberus::tasks {
+namespace {
+constexpr double kIn = 0.0254;
+}
+
+SourceLoc source_of(const dsl::LoadedScenario& loaded, const std::string& key) {
+  auto it = loaded.sources.find(key);
+  return it != loaded.sources.end() ? it->second : SourceLoc{loaded.file.string(), 0, 0};
+}
+
+std::filesystem::path path_from(const dsl::LoadedScenario& loaded, const std::string& key, const std::string& value) {
+  const std::filesystem::path p(value);
+  if (p.is_absolute()) return p;
+  const SourceLoc loc = source_of(loaded, key);
+  const std::filesystem::path base = loc.line > 0 && !loc.file.empty() ? std::filesystem::path(loc.file) : loaded.file;
+  return base.parent_path() / p;
+}
+
+ik::MmpOptions mmp_options(const dsl::MmpConfig& cfg, const model::LegModel& leg) {
+  ik::MmpOptions o;
+  o.steps = cfg.steps;
+  o.tolerance = cfg.tolerance.si;
+  if (!cfg.stiffness_scale.empty()) {
+    const ik::JointVector k = ik::joint_stiffness(leg, {});
+    for (int i = 0; i < leg.dof(); ++i) {
+      auto it = cfg.stiffness_scale.find(leg.joints[static_cast<std::size_t>(i)]);
+      o.stiffness.push_back(k(i) * (it != cfg.stiffness_scale.end() ? it->second : 1.0));
+    }
+  }
+  return o;
+}
+
+ik::GridBox grid_box(const dsl::GridBoxConfig& c) {
+  return {Eigen::Vector3d(c.x[0].si, c.y[0].si, c.z[0].si), Eigen::Vector3d(c.x[1].si, c.y[1].si, c.z[1].si), c.spacing.si};
+}
+
+dsl::GridBoxConfig default_grid_box(const std::string& type) {
+  using dsl::inches;
+  dsl::GridBoxConfig b;  // the seed's front/middle box
+  if (type == "front") {
+    b.x = {inches(-2), inches(10)};
+    b.z = {inches(-12), inches(-3)};
+  } else if (type == "rear") {
+    b.x = {inches(-15), inches(-4)};
+    b.y = {inches(-13), inches(-4)};
+    b.z = {inches(-10), inches(-4)};
+  }
+  return b;
+}
+
+void check_ik_config(const dsl::LoadedScenario& loaded, const model::Model& model, const std::vector<std::string>& legs,
+                     std::vector<Diagnostic>& diags) {
+  const auto& ik = loaded.scenario.ik;
+  for (const auto& [joint, scale] : ik.mmp.stiffness_scale) {
+    bool any = false;
+    for (const auto& l : legs)
+      if (const auto* leg = model.find_leg(l)) any = any || leg->joint_index(joint) >= 0;
+    if (!any)
+      diags.push_back({source_of(loaded, "ik.mmp.stiffness_scale." + joint), "ik.mmp.stiffness_scale." + joint,
+                       "no leg of this task has a joint '" + joint + "'", ""});
+  }
+  if (ik.method != dsl::IkMethod::Nn) return;
+  for (const auto& l : legs) {
+    const auto* leg = model.find_leg(l);
+    if (!leg) continue;
+    try {
+      make_leg_solver(loaded, model, *leg, dsl::IkMethod::Nn);
+    } catch (const InputError& e) {
+      diags.insert(diags.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
+  }
+}
+
+ik::LegSolver make_leg_solver(const dsl::LoadedScenario& loaded, const model::Model& model, const model::LegModel& leg,
+                              dsl::IkMethod method) {
+  const auto& ik = loaded.scenario.ik;
+  if (method == dsl::IkMethod::Mmp) return ik::LegSolver::mmp(leg, mmp_options(ik.mmp, leg));
+  const std::string& file = leg.type == "front" ? ik.weights.front : leg.type == "middle" ? ik.weights.middle : ik.weights.rear;
+  const std::string key = "ik.weights." + leg.type;
+  if (file.empty())
+    throw InputError(source_of(loaded, "ik.method"), key, "leg " + leg.name + " uses IK method nn but no " + leg.type + " weights file is named",
+                     "set ik.weights." + leg.type + " (trained with `blaberus ik train`) or use ik.method: mmp");
+  const auto path = path_from(loaded, key, file);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(source_of(loaded, key), key, "weights file '" + file + "' not found", "looked for " + path.string());
+  auto w = ik::load_weights(path);
+  ik::check_fits(w, leg, model, path.string());
+  return ik::LegSolver::network(leg, std::move(w));
+}
+
+void write_grid_csv(const std::filesystem::path& path, const model::LegModel& leg, const std::vector<ik::GridPoint>& grid) {
+  AtomicOutput out(path);
+  auto& os = out.stream();
+  os << "x [in],y [in],z [in],status,error [in],rom_excess [deg],worst_joint";
+  for (const auto& j : leg.joints) os << "," << j << " [deg]";
+  os << "\n";
+  std::string line;
+  for (const auto& g : grid) {
+    line.clear();
+    const auto& r = g.result;
+    fmt::format_to(std::back_inserter(line), "{:.6g},{:.6g},{:.6g},{},{:.3e},{:.4f},{}", g.target.x() / kIn, g.target.y() / kIn,
+                   g.target.z() / kIn, ik::status_name(r.status), r.error / kIn, r.rom_excess * 180 / M_PI,
+                   r.worst_joint >= 0 ? leg.joints[static_cast<std::size_t>(r.worst_joint)] : "");
+    for (Eigen::Index i = 0; i < r.q.size(); ++i) fmt::format_to(std::back_inserter(line), ",{:.8f}", r.q(i) * 180 / M_PI);
+    os << line << "\n";
+  }
+  out.commit();
+}
+
+std::filesystem::path write_grid_figure(TaskContext& ctx, const model::LegModel& leg, const std::vector<ik::GridPoint>& grid,
+                                        const std::string& stem) {
+  plot::MultiFigure mf;
+  mf.title = fmt::format("Reachable points of leg {} (MMP, {} ROM)", leg.name, ctx.model.rom_set);
+  const int views[2][2] = {{0, 2}, {0, 1}};
+  const char* names[2] = {"side view", "top view"};
+  const char* ylabels[2] = {"z [in]", "y [in]"};
+  for (int v = 0; v < 2; ++v) {
+    plot::Figure f;
+    f.title = names[v];
+    f.xlabel = "x [in]";
+    f.ylabel = ylabels[v];
+    f.equal_aspect = true;
+    plot::Series in, outside, out;
+    in.label = "on target, inside the ROM";
+    outside.label = "on target, outside the ROM";
+    out.label = "singular or unreachable";
+    in.style = outside.style = out.style = plot::Series::Style::Points;
+    in.colour = 0;
+    outside.colour = 5;
+    out.colour = 1;
+    in.width = 1.2;
+    outside.width = out.width = 0.8;
+    for (const auto& g : grid) {
+      auto& s = g.result.status == ik::IkStatus::Ok ? in : g.result.on_target() ? outside : out;
+      s.x.push_back(g.target(views[v][0]) / kIn);
+      s.y.push_back(g.target(views[v][1]) / kIn);
+    }
+    f.series = {outside, in, out};
+    mf.panels.push_back(std::move(f));
+  }
+  mf.height_px = 1100;
+  plot::save_figure(mf, ctx.run.figures_dir() / stem, figure_formats(ctx.loaded.scenario.output));
+  return std::filesystem::path("figures") / (stem + ".png");
+}
+
+}  // namespace blaberus::tasks

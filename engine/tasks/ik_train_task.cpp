@@ -1,0 +1,127 @@
+// The ik_train task: solve a grid of foot targets by MMP, train the leg type's network on those
+// solutions (Levenberg-Marquardt, held-out validation set, fixed seed) and write the weights
+// file into the run folder (`blaberus ik train` then installs it where the scenario says).
+#include <fmt/format.h>
+
+#include "common/version.h"
+#include "ik/training.h"
+#include "tasks/ik_support.h"
+
+namespace blaberus::tasks {
+namespace {
+
+int seed_hidden_size(const std::string& type) { return type == "front" ? 15 : type == "middle" ? 12 : 9; }
+
+}  // namespace
+
+std::filesystem::path ik_train_install_path(const dsl::LoadedScenario& loaded) {
+  return path_from(loaded, "ik_train.weights_out", loaded.scenario.ik_train.weights_out);
+}
+
+void validate_ik_train(const dsl::LoadedScenario& loaded, const model::Model& model) {
+  const auto& t = loaded.scenario.ik_train;
+  std::vector<Diagnostic> diags;
+  const auto* leg = model.find_leg(t.leg);
+  if (!leg || leg->side != model::Side::Right)
+    diags.push_back({source_of(loaded, "ik_train.leg"), "ik_train.leg", "'" + t.leg + "' is not a right-side leg of this robot",
+                     "networks are trained for RF, RM or RR; left legs use them mirrored"});
+  try {
+    const auto n = ik::grid_targets(grid_box(t.box)).size();
+    if (n < 50) diags.push_back({source_of(loaded, "ik_train.box"), "ik_train.box", fmt::format("the box has only {} grid points", n), "use a larger box or a smaller spacing"});
+  } catch (const InputError& e) {
+    diags.push_back({source_of(loaded, "ik_train.box"), "ik_train.box", e.diagnostics().front().message, ""});
+  }
+  if (t.weights_out.empty())
+    diags.push_back({source_of(loaded, "ik_train"), "ik_train.weights_out", "no weights_out file named", "e.g. weights_out: ik/robot5_front.json"});
+  check_ik_config(loaded, model, {t.leg}, diags);
+  if (!diags.empty()) throw InputError(std::move(diags));
+}
+
+bool run_ik_train(TaskContext& ctx) {
+  const auto& t = ctx.loaded.scenario.ik_train;
+  const auto& leg = ctx.model.leg(t.leg);
+  const auto mmp = mmp_options(ctx.loaded.scenario.ik.mmp, leg);
+  const auto grid = ik::solve_grid(leg, grid_box(t.box), mmp, &ctx.stop,
+                                   [&](std::size_t d, std::size_t n) { ctx.progress.update("MMP grid " + t.leg, d, n); });
+  ctx.progress.finish();
+  if (ctx.stop) return false;
+  write_grid_csv(ctx.run.file("ik_grid_" + t.leg + ".csv"), leg, grid);
+  const auto figure = write_grid_figure(ctx, leg, grid, "ik_grid_" + t.leg);
+
+  // Training data: targets solved on target, joints at most rom_margin outside the ROM (the
+  // seed's own paths leave it by about 3.5 deg at their ends).
+  std::vector<const ik::GridPoint*> kept;
+  for (const auto& g : grid)
+    if (g.result.on_target() && g.result.rom_excess <= t.rom_margin.si) kept.push_back(&g);
+  if (kept.size() < 50)
+    throw RunError(fmt::format("only {} of {} grid targets are reachable: too few to train on; move the box into the workspace", kept.size(), grid.size()));
+  Eigen::MatrixXd x(static_cast<Eigen::Index>(kept.size()), 3), y(static_cast<Eigen::Index>(kept.size()), leg.dof());
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    x.row(static_cast<Eigen::Index>(i)) = kept[i]->target.transpose();
+    y.row(static_cast<Eigen::Index>(i)) = kept[i]->result.q.transpose();
+  }
+  ik::TrainingOptions opts;
+  opts.hidden = t.hidden > 0 ? t.hidden : seed_hidden_size(leg.type);
+  opts.seed = ctx.loaded.scenario.seed;
+  opts.validation_fraction = t.validation_fraction;
+  opts.max_iterations = t.max_iterations;
+  opts.max_validation_fails = t.max_validation_fails;
+  opts.restarts = t.restarts;
+  const auto trained = ik::train_network(x, y, opts, &ctx.stop, [&](int i, int n) { ctx.progress.update("train " + leg.type, static_cast<std::size_t>(i), static_cast<std::size_t>(n)); });
+  ctx.progress.finish();
+  if (ctx.stop) return false;
+
+  ik::NetworkWeights w;
+  w.leg_type = leg.type;
+  w.joints = leg.joints;
+  w.rom_set = ctx.model.rom_set;
+  w.fingerprint = ctx.model.fingerprint;
+  w.network = trained.network;
+  w.source = fmt::format("trained by blaberus {} ({}) from scenario {}", kEngineVersion, kGitHash, ctx.loaded.file.filename().string());
+  const double deg = 180.0 / M_PI;
+  std::vector<double> val_max;
+  for (Eigen::Index i = 0; i < trained.validation_max_abs.size(); ++i) val_max.push_back(trained.validation_max_abs(i) * deg);
+  w.training = {{"leg", t.leg},
+                {"grid", {{"x_in", {t.box.x[0].si / 0.0254, t.box.x[1].si / 0.0254}},
+                          {"y_in", {t.box.y[0].si / 0.0254, t.box.y[1].si / 0.0254}},
+                          {"z_in", {t.box.z[0].si / 0.0254, t.box.z[1].si / 0.0254}},
+                          {"spacing_in", t.box.spacing.si / 0.0254},
+                          {"targets", grid.size()}}},
+                {"samples", {{"train", trained.train_samples}, {"validation", trained.validation_samples}}},
+                {"rom_margin_deg", t.rom_margin.si * deg},
+                {"seed", opts.seed},
+                {"hidden", opts.hidden},
+                {"iterations", trained.iterations},
+                {"train_rmse_deg", trained.train_rmse * deg},
+                {"validation_rmse_deg", trained.validation_rmse * deg},
+                {"validation_max_abs_deg", val_max},
+                {"optimiser", "Levenberg-Marquardt (Eigen unsupported/LevenbergMarquardt), early stop on the validation set"}};
+  ik::save_weights(w, ctx.run.file("weights.json"));
+
+  std::vector<record::Metric> metrics{
+      {t.leg + " grid targets", static_cast<double>(grid.size()), "", ""},
+      {t.leg + " training samples", static_cast<double>(trained.train_samples), "", ""},
+      {t.leg + " validation samples", static_cast<double>(trained.validation_samples), "", ""},
+      {t.leg + " hidden units", static_cast<double>(opts.hidden), "", leg.type == "front" ? "15" : leg.type == "middle" ? "12" : "9"},
+      {t.leg + " LM iterations", static_cast<double>(trained.iterations), "", ""},
+      {t.leg + " training RMSE", trained.train_rmse * deg, "deg", ""},
+      {t.leg + " validation RMSE", trained.validation_rmse * deg, "deg", ""},
+  };
+  for (int i = 0; i < leg.dof(); ++i)
+    metrics.push_back({fmt::format("{} validation max |error| {}", t.leg, leg.joints[static_cast<std::size_t>(i)]),
+                       val_max[static_cast<std::size_t>(i)], "deg", ""});
+  ctx.run.write_metrics(metrics);
+  record::Report rep;
+  rep.title = "IK network training: " + ctx.loaded.scenario.name;
+  rep.summary = fmt::format("Leg {} ({} type), ROM set '{}', model {}. {} of {} MMP grid targets kept (on target, at most {:g} deg "
+                            "outside the ROM); {} held out for validation. Weights: weights.json (`blaberus ik train` installs it "
+                            "as {}).",
+                            t.leg, leg.type, ctx.model.rom_set, ctx.model.fingerprint, kept.size(), grid.size(),
+                            t.rom_margin.si * deg, trained.validation_samples, t.weights_out);
+  rep.metrics = metrics;
+  rep.figures = {figure};
+  ctx.run.write_report(rep);
+  return true;
+}
+
+}  // namespace blaberus::tasks
