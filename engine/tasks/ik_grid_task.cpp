@@ -18,11 +18,7 @@ void validate_ik_grid(const dsl::LoadedScenario& loaded, const model::Model& mod
     const std::string key = "ik_grid.boxes." + type;
     if (type != "front" && type != "middle" && type != "rear")
       diags.push_back({source_of(loaded, key), key, "unknown leg type '" + type + "'", "leg types are front, middle, rear"});
-    try {
-      ik::grid_targets(grid_box(box));
-    } catch (const InputError& e) {
-      diags.push_back({source_of(loaded, key), key, e.diagnostics().front().message, ""});
-    }
+    check_grid_box(loaded, box, key, diags);
   }
   check_ik_config(loaded, model, g.legs, diags);
   if (!diags.empty()) throw InputError(std::move(diags));

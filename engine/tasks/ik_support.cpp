@@ -9,6 +9,7 @@
 namespace blaberus::tasks {
 namespace {
 constexpr double kIn = 0.0254;
+using dsl::Length;
 }
 
 SourceLoc source_of(const dsl::LoadedScenario& loaded, const std::string& key) {
@@ -36,6 +37,22 @@ ik::MmpOptions mmp_options(const dsl::MmpConfig& cfg, const model::LegModel& leg
     }
   }
   return o;
+}
+
+void check_grid_box(const dsl::LoadedScenario& loaded, const dsl::GridBoxConfig& c, const std::string& key, std::vector<Diagnostic>& diags) {
+  const std::array<const std::array<Length, 2>*, 3> axes{&c.x, &c.y, &c.z};
+  const std::size_t before = diags.size();
+  for (std::size_t a = 0; a < 3; ++a)
+    if ((*axes[a])[0].si > (*axes[a])[1].si) {
+      const std::string k = key + "." + std::string(1, "xyz"[a]);
+      diags.push_back({source_of(loaded, k), k, "the range's min is above its max", "write [min, max]"});
+    }
+  if (diags.size() != before) return;
+  try {
+    ik::grid_targets(grid_box(c));
+  } catch (const InputError& e) {
+    diags.push_back({source_of(loaded, key), key, e.diagnostics().front().message, ""});
+  }
 }
 
 ik::GridBox grid_box(const dsl::GridBoxConfig& c) {
@@ -92,8 +109,24 @@ ik::LegSolver make_leg_solver(const dsl::LoadedScenario& loaded, const model::Mo
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(source_of(loaded, key), key, "weights file '" + file + "' not found", "looked for " + path.string());
-  auto w = ik::load_weights(path);
-  ik::check_fits(w, leg, model, path.string());
+  // Problems inside the weights file are reported at the file, after one line at the scenario
+  // key that named it.
+  auto at_key = [&](const InputError& e, const std::string& what) {
+    std::vector<Diagnostic> d{{source_of(loaded, key), key, "weights file '" + file + "' " + what, ""}};
+    d.insert(d.end(), e.diagnostics().begin(), e.diagnostics().end());
+    return InputError(std::move(d));
+  };
+  ik::NetworkWeights w;
+  try {
+    w = ik::load_weights(path);
+  } catch (const InputError& e) {
+    throw at_key(e, "is not a valid weights file");
+  }
+  try {
+    ik::check_fits(w, leg, model, path.string());
+  } catch (const InputError& e) {
+    throw at_key(e, "does not fit leg " + leg.name);
+  }
   return ik::LegSolver::network(leg, std::move(w));
 }
 

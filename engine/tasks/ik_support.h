@@ -19,6 +19,9 @@ std::filesystem::path path_from(const dsl::LoadedScenario& loaded, const std::st
 
 ik::MmpOptions mmp_options(const dsl::MmpConfig& cfg, const model::LegModel& leg);
 ik::GridBox grid_box(const dsl::GridBoxConfig& cfg);
+// A box's problems (a range written [max, min], too many points) at the key that is wrong.
+void check_grid_box(const dsl::LoadedScenario& loaded, const dsl::GridBoxConfig& cfg, const std::string& key,
+                    std::vector<Diagnostic>& diags);
 
 // The seed's grid boxes (section 3.2.2) for middle and rear legs; for the front leg the seed
 // repeats the middle box, which misses most of its own validation path (x 0..8 in, swing apex

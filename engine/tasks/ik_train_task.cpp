@@ -25,11 +25,11 @@ void validate_ik_train(const dsl::LoadedScenario& loaded, const model::Model& mo
   if (!leg || leg->side != model::Side::Right)
     diags.push_back({source_of(loaded, "ik_train.leg"), "ik_train.leg", "'" + t.leg + "' is not a right-side leg of this robot",
                      "networks are trained for RF, RM or RR; left legs use them mirrored"});
-  try {
+  const std::size_t before = diags.size();
+  check_grid_box(loaded, t.box, "ik_train.box", diags);
+  if (diags.size() == before) {
     const auto n = ik::grid_targets(grid_box(t.box)).size();
     if (n < 50) diags.push_back({source_of(loaded, "ik_train.box"), "ik_train.box", fmt::format("the box has only {} grid points", n), "use a larger box or a smaller spacing"});
-  } catch (const InputError& e) {
-    diags.push_back({source_of(loaded, "ik_train.box"), "ik_train.box", e.diagnostics().front().message, ""});
   }
   if (t.weights_out.empty())
     diags.push_back({source_of(loaded, "ik_train"), "ik_train.weights_out", "no weights_out file named", "e.g. weights_out: ik/robot5_front.json"});

@@ -45,6 +45,12 @@ struct BadCase {
 
 // clang-format off
 const std::vector<BadCase> kCases = {
+  {"ik_weights_missing.yaml",        5, {"'ik.weights.rear'", "weights file 'nothing.json' not found"}},
+  {"ik_weights_wrong_leg.yaml",      5, {"'ik.weights.front'", "does not fit leg RF", "network is for a rear leg"}},
+  {"ik_weights_corrupt.yaml",        5, {"'ik.weights.rear'", "is not a valid weights file", "not valid JSON"}},
+  {"ik_box_reversed.yaml",           5, {"'ik_grid.boxes.front.x'", "min is above its max"}},
+  {"ik_unknown_method.yaml",         4, {"'ik.method'", "'newton' is not one of nn | mmp"}},
+  {"ik_train_left_leg.yaml",         4, {"'ik_train.leg'", "not a right-side leg"}},
   {"unknown_key.yaml",               5, {"'workspace.samples_per_jiont'", "unknown key", "did you mean 'samples_per_joint'?"}},
   {"unknown_top_key.yaml",           3, {"'backnd'", "unknown key", "did you mean 'backend'?"}},
   {"unknown_robot_key.yaml",         7, {"'robot.legs.front.femurr'", "unknown key", "did you mean 'femur'?"}},

@@ -1,0 +1,5 @@
+schema_version: 1
+extends: ../../../scenarios/ik_validation.yaml
+ik:
+  weights:
+    rear: nothing.json
