@@ -3,6 +3,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_values.h"
 #include "cli/commands.h"
 #include "common/text.h"
 #include "dsl/scenario.h"
@@ -42,17 +43,8 @@ std::vector<double> parse_angles(const model::LegModel& leg, const std::string& 
                        "its joints: " + fmt::format("{}", fmt::join(leg.joints, ", "))});
       continue;
     }
-    dsl::Node n;
-    n.kind = dsl::Node::Kind::Scalar;
-    n.scalar = item.substr(eq + 1);
-    n.loc = loc;
-    dsl::ParseContext ctx;
     dsl::Angle a;
-    dsl::read_value(n, a, name, ctx, {});
-    if (!ctx.diags.empty()) {
-      diags.insert(diags.end(), ctx.diags.begin(), ctx.diags.end());
-      continue;
-    }
+    if (!read_cli_quantity(item.substr(eq + 1), loc, name, a, diags)) continue;
     q[static_cast<std::size_t>(j)] = a.si;
     seen[static_cast<std::size_t>(j)] = true;
   }

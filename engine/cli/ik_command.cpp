@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/cli_values.h"
 #include "cli/commands.h"
 #include "common/atomic_file.h"
 #include "common/text.h"
@@ -47,17 +48,8 @@ Eigen::Vector3d parse_target(const std::string& text) {
       diags.push_back({loc, item, "expected x=, y= or z= with a length, e.g. x=0in", ""});
       continue;
     }
-    dsl::Node n;
-    n.kind = dsl::Node::Kind::Scalar;
-    n.scalar = item.substr(eq + 1);
-    n.loc = loc;
-    dsl::ParseContext ctx;
     dsl::Length v;
-    dsl::read_value(n, v, axis, ctx, {});
-    if (!ctx.diags.empty()) {
-      diags.insert(diags.end(), ctx.diags.begin(), ctx.diags.end());
-      continue;
-    }
+    if (!read_cli_quantity(item.substr(eq + 1), loc, axis, v, diags)) continue;
     const int a = axis[0] - 'x';
     p(a) = v.si;
     seen[static_cast<std::size_t>(a)] = true;
