@@ -36,6 +36,11 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(assimp REQUIRED)                               # mesh import/export
+find_package(PNG REQUIRED)                                  # rendered snapshots
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)   # offscreen OpenGL (llvmpipe)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)     # text labels on snapshots
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)   # convex hulls of meshes; float64, the build the Bullet backend uses
 
 # Where the engine finds its shipped data (scenarios, robot files) when run from the build tree.
 set(BLABERUS_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -13,5 +13,8 @@ void add_fk_command(CLI::App& app);
 void add_scenario_commands(CLI::App& app);  // validate, resolve, schema
 void add_run_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_render_command(CLI::App& app);   // render a pose or a run moment
+void add_meshes_command(CLI::App& app);   // meshes generate
+void add_export_command(CLI::App& app);   // export urdf
 
 }  // namespace blaberus::cli

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dsl/render_config.h"
 #include "dsl/resolve.h"
 #include "dsl/robot_config.h"
 
@@ -90,6 +91,7 @@ struct Scenario {
   RobotConfig robot;
   WorkspaceTaskConfig workspace;
   OutputConfig output;
+  std::optional<RenderConfig> render;
   template <class A>
   void visit(A& a) {
     a.field("schema_version", schema_version, "scenario language version this file is written for", {.required = true, .min = "1", .max = "1"});
@@ -101,6 +103,7 @@ struct Scenario {
     a.field("robot", robot, "the robot: a robot file (robots/robot5.yaml) or its contents", {.required = true});
     a.field("workspace", workspace, "settings of the workspace task");
     a.field("output", output, "what the run writes");
+    a.field("render", render, "snapshots of the run under snapshots/ (OSMesa): {at: [0.6 s], views: [side, iso]} or {every: 50 ms}");
     a.ignore("params");
   }
 };

@@ -2,6 +2,7 @@
 // cloud, its extents, a reachable-cell count, slice stance lengths and the seed's projection
 // figures (figures 10-20).
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <unordered_set>
@@ -10,6 +11,7 @@
 #include "kinematics/workspace.h"
 #include "plot/figure.h"
 #include "tasks/figure_formats.h"
+#include "tasks/snapshots.h"
 #include "tasks/task.h"
 
 namespace blaberus::tasks {
@@ -101,6 +103,30 @@ std::vector<std::filesystem::path> write_projections(TaskContext& ctx, const std
   return written;
 }
 
+// The workspace task's motion for snapshots: over one second every joint of the swept legs
+// moves from its ROM minimum to its maximum together; the other legs hold their ROM middle.
+constexpr double kSweepDuration = 1.0;
+
+render::Timeline sweep_timeline(const model::Model& m, const std::vector<std::string>& swept) {
+  render::Timeline tl;
+  tl.start = 0.0;
+  tl.end = kSweepDuration;
+  const model::Model* mp = &m;
+  tl.pose = [mp, swept](double t) {
+    render::RobotPose p = render::rom_mid_pose(*mp);
+    const double a = std::clamp(t / kSweepDuration, 0.0, 1.0);
+    for (std::size_t l = 0; l < mp->legs.size(); ++l) {
+      if (std::find(swept.begin(), swept.end(), mp->legs[l].name) == swept.end()) continue;
+      for (std::size_t j = 0; j < p.q[l].size(); ++j) {
+        const auto& r = mp->legs[l].rom[j];
+        p.q[l][j] = r.min + a * (r.max - r.min);
+      }
+    }
+    return p;
+  };
+  return tl;
+}
+
 }  // namespace
 
 void validate_workspace(const dsl::LoadedScenario& loaded, const model::Model& model) {
@@ -132,6 +158,7 @@ void validate_workspace(const dsl::LoadedScenario& loaded, const model::Model& m
                        fmt::format("leg {} would sweep {} points, more than 5,000,000", l, n), "use fewer samples per joint"});
   }
   if (!diags.empty()) throw InputError(std::move(diags));
+  validate_snapshots(loaded, model, 0.0, kSweepDuration);
 }
 
 bool run_workspace(TaskContext& ctx) {
@@ -233,6 +260,8 @@ bool run_workspace(TaskContext& ctx) {
       "Robot {}, ROM set '{}', {} samples per joint (model {}). Foot positions in each leg's BC-joint frame "
       "(body-aligned axes). Point clouds: workspace_<leg>.csv; extents: workspace_extents.json.",
       ctx.model.name, ctx.model.rom_set, w.samples_per_joint, ctx.model.fingerprint);
+  const auto snapshots = write_snapshots(ctx, sweep_timeline(ctx.model, w.legs));
+  figures.insert(figures.end(), snapshots.begin(), snapshots.end());
   rep.metrics = metrics;
   rep.figures = figures;
   ctx.run.write_report(rep);

@@ -21,3 +21,9 @@ rom:
     LM: {beta: [-15 deg, 30 deg], alpha: [-57 deg, -27 deg], cf: [-78 deg, -8 deg], ft: [-50 deg, 0 deg]}
     RR: {beta: [-35 deg, 5 deg], cf: [-7 deg, 80 deg], ft: [-35 deg, 35 deg]}
     LR: {beta: [-35 deg, 5 deg], cf: [-80 deg, 7 deg], ft: [-35 deg, 35 deg]}
+# Its front coxa I points along the lateral axis, so it takes its own generated mesh; every
+# other segment is drawn with Robot V's (meshes/README.md).
+meshes:
+  legs:
+    front:
+      coxa_I: {file: ../../meshes/robot3/front_coxa_I.stl, unit: 1 mm, colour: [0.80, 0.52, 0.20]}

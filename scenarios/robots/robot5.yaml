@@ -88,6 +88,33 @@ legs:
       femur: {mass: 5.7845330e-1 lb, note: "table 8's inertia for the rear femur is unreadable"}
       tibia: {mass: 2.7244938e-1 lb, inertia: {xx: 4.877462 lb*in^2, yy: 6.465154e-2 lb*in^2, zz: 4.877484 lb*in^2, xy: 8.794328e-2 lb*in^2, xz: 2.341940e-5 lb*in^2, yz: -1.361265e-3 lb*in^2}}
 
+# Meshes drawing each segment (renderer, URDF export): the parametric meshes that
+# `blaberus meshes generate` builds from this file's geometry, committed under meshes/robot5/
+# (binary STL in millimetres; frames in meshes/README.md). A CAD export replaces a file here,
+# with `offset` placing it in the segment frame and `unit` giving its length unit.
+meshes:
+  body: {file: ../../meshes/robot5/body.stl, unit: 1 mm, colour: [0.35, 0.37, 0.42]}
+  legs:
+    front:
+      gamma_link: {file: ../../meshes/robot5/front_gamma_link.stl, unit: 1 mm, colour: [0.30, 0.32, 0.36]}
+      coxa_I: {file: ../../meshes/robot5/front_coxa_I.stl, unit: 1 mm, colour: [0.80, 0.52, 0.20]}
+      coxa_II: {file: ../../meshes/robot5/front_coxa_II.stl, unit: 1 mm, colour: [0.85, 0.62, 0.25]}
+      femur: {file: ../../meshes/robot5/front_femur.stl, unit: 1 mm, colour: [0.25, 0.50, 0.78]}
+      tibia: {file: ../../meshes/robot5/front_tibia.stl, unit: 1 mm, colour: [0.35, 0.65, 0.40]}
+      foot: {file: ../../meshes/robot5/front_foot.stl, unit: 1 mm, colour: [0.15, 0.15, 0.15]}
+    middle:
+      coxa_I: {file: ../../meshes/robot5/middle_coxa_I.stl, unit: 1 mm, colour: [0.80, 0.52, 0.20]}
+      coxa_II: {file: ../../meshes/robot5/middle_coxa_II.stl, unit: 1 mm, colour: [0.85, 0.62, 0.25]}
+      femur: {file: ../../meshes/robot5/middle_femur.stl, unit: 1 mm, colour: [0.25, 0.50, 0.78]}
+      tibia: {file: ../../meshes/robot5/middle_tibia.stl, unit: 1 mm, colour: [0.35, 0.65, 0.40]}
+      foot: {file: ../../meshes/robot5/middle_foot.stl, unit: 1 mm, colour: [0.15, 0.15, 0.15]}
+    rear:
+      coxa_I: {file: ../../meshes/robot5/rear_coxa_I.stl, unit: 1 mm, colour: [0.80, 0.52, 0.20]}
+      coxa_II: {file: ../../meshes/robot5/rear_coxa_II.stl, unit: 1 mm, colour: [0.85, 0.62, 0.25]}
+      femur: {file: ../../meshes/robot5/rear_femur.stl, unit: 1 mm, colour: [0.25, 0.50, 0.78]}
+      tibia: {file: ../../meshes/robot5/rear_tibia.stl, unit: 1 mm, colour: [0.35, 0.65, 0.40]}
+      foot: {file: ../../meshes/robot5/rear_foot.stl, unit: 1 mm, colour: [0.15, 0.15, 0.15]}
+
 # Ranges of motion, [min, max] per joint, engine convention, each leg in its own signs (left legs
 # mirrored). Sets:
 #   design            tables 2, 4, 6 (chapter 3, joints pushed to their mechanical stops; used for

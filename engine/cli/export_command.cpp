@@ -1,0 +1,50 @@
+// blaberus export urdf: the robot model as URDF for ROS tools.
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "common/atomic_file.h"
+#include "dsl/scenario.h"
+#include "mesh/robot_meshes.h"
+#include "urdf/urdf_export.h"
+
+namespace blaberus::cli {
+namespace {
+
+struct ExportArgs {
+  std::string robot = "scenarios/robots/robot5.yaml";
+  std::string out;
+  std::string rom;
+  std::string mesh_prefix;
+  std::vector<std::string> sets;
+};
+
+void run_urdf(const ExportArgs& a) {
+  std::vector<dsl::Override> overrides;
+  for (const auto& s : a.sets) overrides.push_back(dsl::parse_override(s));
+  dsl::SourceMap sources;
+  const auto cfg = dsl::load_robot(a.robot, overrides, &sources);
+  const auto m = model::compile_model(cfg, a.rom, &sources, "--rom");
+  const auto meshes = mesh::load_robot_meshes(cfg, m, &sources, "robot.");
+  urdf::UrdfOptions o;
+  o.mesh_prefix = a.mesh_prefix;
+  write_file_atomic(a.out, urdf::export_urdf(m, meshes, o));
+  fmt::print("{}: {} with ROM set '{}' (model {})\n", a.out, m.name, m.rom_set, m.fingerprint);
+}
+
+}  // namespace
+
+void add_export_command(CLI::App& app) {
+  auto a = std::make_shared<ExportArgs>();
+  auto* c = app.add_subcommand("export", "Export the robot model to other tools.");
+  c->require_subcommand(1);
+  auto* u = c->add_subcommand("urdf", "Write the robot as URDF (links, joints with ROM limits, inertias, meshes) for RViz and Gazebo.\n"
+                                      "Example: blaberus export urdf --robot scenarios/robots/robot5.yaml -o robot5.urdf");
+  u->add_option("--robot", a->robot, "robot file")->capture_default_str();
+  u->add_option("-o,--out", a->out, "URDF file to write")->required();
+  u->add_option("--rom", a->rom, "ROM set for the joint limits (default: the robot's default_rom)");
+  u->add_option("--mesh-prefix", a->mesh_prefix, "write mesh files as PREFIX + file name (e.g. package://robot5_description/meshes/)");
+  u->add_option("--set", a->sets, "override a robot key");
+  u->callback([a] { run_urdf(*a); });
+}
+
+}  // namespace blaberus::cli

@@ -1,0 +1,57 @@
+// blaberus meshes generate: write the parametric segment meshes of a robot file.
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "common/errors.h"
+#include "dsl/scenario.h"
+#include "mesh/generate.h"
+
+namespace blaberus::cli {
+namespace {
+
+struct MeshesArgs {
+  std::string robot = "scenarios/robots/robot5.yaml";
+  std::string out = "meshes/robot5";
+  std::string format = "stl";
+  std::string unit = "1 mm";
+  std::vector<std::string> sets;
+};
+
+void run_generate(const MeshesArgs& a) {
+  std::vector<dsl::Override> overrides;
+  for (const auto& s : a.sets) overrides.push_back(dsl::parse_override(s));
+  dsl::SourceMap sources;
+  const auto cfg = dsl::load_robot(a.robot, overrides, &sources);
+  const auto m = model::compile_model(cfg, "", &sources);
+  dsl::Node n;
+  n.kind = dsl::Node::Kind::Scalar;
+  n.scalar = a.unit;
+  n.loc = {"--unit", 0, 0};
+  dsl::ParseContext ctx;
+  dsl::Length unit;
+  dsl::read_value(n, unit, "--unit", ctx, {.min = "0.001 mm"});
+  if (!ctx.diags.empty()) throw InputError(std::move(ctx.diags));
+  const auto files = mesh::write_generated_meshes(m, a.out, mesh::parse_mesh_format(a.format), unit.si);
+  fmt::print("{} meshes of {} (model {}) in {}, one file unit = {}:\n", files.size(), m.name, m.fingerprint, a.out, a.unit);
+  for (const auto& f : files) fmt::print("  {:<18} {}\n", f.key, f.file.string());
+  fmt::print("A robot file names them under meshes: (see meshes/README.md), e.g.\n"
+             "  meshes: {{legs: {{front: {{femur: {{file: ../../meshes/robot5/front_femur.stl, unit: {}}}}}}}}}\n", a.unit);
+}
+
+}  // namespace
+
+void add_meshes_command(CLI::App& app) {
+  auto a = std::make_shared<MeshesArgs>();
+  auto* c = app.add_subcommand("meshes", "Segment meshes.");
+  c->require_subcommand(1);
+  auto* g = c->add_subcommand("generate", "Write the parametric meshes (body frame and every leg segment) built from a robot file's geometry.\n"
+                                          "Example: blaberus meshes generate --robot scenarios/robots/robot5.yaml -o meshes/robot5");
+  g->add_option("--robot", a->robot, "robot file")->capture_default_str();
+  g->add_option("-o,--out", a->out, "folder to write into")->capture_default_str();
+  g->add_option("--format", a->format, "stl | gltf | obj | ply")->capture_default_str();
+  g->add_option("--unit", a->unit, "length of one file unit, e.g. '1 mm'")->capture_default_str();
+  g->add_option("--set", a->sets, "override a robot key");
+  g->callback([a] { run_generate(*a); });
+}
+
+}  // namespace blaberus::cli

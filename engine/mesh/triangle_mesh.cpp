@@ -1,0 +1,135 @@
+#include "mesh/triangle_mesh.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace blaberus::mesh {
+
+Eigen::AlignedBox3d TriangleMesh::bounds() const {
+  Eigen::AlignedBox3d b;
+  for (const auto& v : vertices) b.extend(v.cast<double>());
+  return b;
+}
+
+void TriangleMesh::append(const TriangleMesh& other, const Eigen::Affine3d& t) {
+  const auto base = static_cast<std::uint32_t>(vertices.size());
+  const Eigen::Matrix3d n = t.linear().inverse().transpose();
+  for (std::size_t i = 0; i < other.vertices.size(); ++i) {
+    vertices.push_back((t * other.vertices[i].cast<double>()).cast<float>());
+    const Eigen::Vector3d nn = n * other.normals[i].cast<double>();
+    normals.push_back(nn.normalized().cast<float>());
+  }
+  for (const auto& tri : other.triangles) triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+}
+
+void TriangleMesh::recompute_normals() {
+  TriangleMesh flat;
+  for (const auto& tri : triangles) {
+    const Eigen::Vector3f a = vertices[tri[0]], b = vertices[tri[1]], c = vertices[tri[2]];
+    Eigen::Vector3f n = (b - a).cross(c - a);
+    n = n.norm() > 0 ? n.normalized() : Eigen::Vector3f::UnitZ();
+    const auto base = static_cast<std::uint32_t>(flat.vertices.size());
+    for (const auto& v : {a, b, c}) {
+      flat.vertices.push_back(v);
+      flat.normals.push_back(n);
+    }
+    flat.triangles.push_back({base, base + 1, base + 2});
+  }
+  *this = std::move(flat);
+}
+
+double TriangleMesh::surface_area() const {
+  double s = 0;
+  for (const auto& t : triangles)
+    s += 0.5 * (vertices[t[1]] - vertices[t[0]]).cast<double>().cross((vertices[t[2]] - vertices[t[0]]).cast<double>()).norm();
+  return s;
+}
+
+double TriangleMesh::volume() const {
+  double v = 0;
+  for (const auto& t : triangles)
+    v += vertices[t[0]].cast<double>().dot(vertices[t[1]].cast<double>().cross(vertices[t[2]].cast<double>())) / 6.0;
+  return v;
+}
+
+TriangleMesh box(const Eigen::Vector3d& h) {
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.emplace_back(static_cast<float>(i & 1 ? h.x() : -h.x()), static_cast<float>(i & 2 ? h.y() : -h.y()),
+                            static_cast<float>(i & 4 ? h.z() : -h.z()));
+  // Two counter-clockwise (seen from outside) triangles per face.
+  const std::array<std::array<std::uint32_t, 4>, 6> faces{{{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}};
+  for (const auto& f : faces) {
+    m.triangles.push_back({f[0], f[1], f[2]});
+    m.triangles.push_back({f[0], f[2], f[3]});
+  }
+  m.normals.assign(m.vertices.size(), Eigen::Vector3f::UnitZ());
+  m.recompute_normals();
+  return m;
+}
+
+TriangleMesh cylinder(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int sides) {
+  TriangleMesh m;
+  const Eigen::Vector3d axis = b - a;
+  const double len = axis.norm();
+  if (len <= 0 || radius <= 0 || sides < 3) return m;
+  const Eigen::Vector3d w = axis / len;
+  const Eigen::Vector3d u = w.unitOrthogonal();
+  const Eigen::Vector3d v = w.cross(u);
+  const auto n = static_cast<std::uint32_t>(sides);
+  // Side: smooth normals; caps: their own vertices with the axis normal.
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const double t = 2.0 * std::numbers::pi * i / n;
+    const Eigen::Vector3d r = std::cos(t) * u + std::sin(t) * v;
+    m.vertices.push_back((a + radius * r).cast<float>());
+    m.vertices.push_back((b + radius * r).cast<float>());
+    m.normals.push_back(r.cast<float>());
+    m.normals.push_back(r.cast<float>());
+  }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t j = (i + 1) % n;
+    m.triangles.push_back({2 * i, 2 * j, 2 * j + 1});
+    m.triangles.push_back({2 * i, 2 * j + 1, 2 * i + 1});
+  }
+  for (int end = 0; end < 2; ++end) {
+    const Eigen::Vector3d c = end ? b : a;
+    const Eigen::Vector3f nrm = (end ? w : Eigen::Vector3d(-w)).cast<float>();
+    const auto centre = static_cast<std::uint32_t>(m.vertices.size());
+    m.vertices.push_back(c.cast<float>());
+    m.normals.push_back(nrm);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const double t = 2.0 * std::numbers::pi * i / n;
+      m.vertices.push_back((c + radius * (std::cos(t) * u + std::sin(t) * v)).cast<float>());
+      m.normals.push_back(nrm);
+    }
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const std::uint32_t p = centre + 1 + i, q = centre + 1 + (i + 1) % n;
+      if (end) m.triangles.push_back({centre, p, q});
+      else m.triangles.push_back({centre, q, p});
+    }
+  }
+  return m;
+}
+
+TriangleMesh sphere(double radius, int rings, int sectors) {
+  TriangleMesh m;
+  for (int r = 0; r <= rings; ++r) {
+    const double phi = std::numbers::pi * r / rings;
+    for (int s = 0; s <= sectors; ++s) {
+      const double th = 2.0 * std::numbers::pi * s / sectors;
+      const Eigen::Vector3d n(std::sin(phi) * std::cos(th), std::sin(phi) * std::sin(th), std::cos(phi));
+      m.vertices.push_back((radius * n).cast<float>());
+      m.normals.push_back(n.cast<float>());
+    }
+  }
+  const auto row = static_cast<std::uint32_t>(sectors + 1);
+  for (int r = 0; r < rings; ++r)
+    for (int s = 0; s < sectors; ++s) {
+      const std::uint32_t a = static_cast<std::uint32_t>(r) * row + static_cast<std::uint32_t>(s), b = a + row;
+      if (r != 0) m.triangles.push_back({a, b, a + 1});
+      if (r != rings - 1) m.triangles.push_back({a + 1, b, b + 1});
+    }
+  return m;
+}
+
+}  // namespace blaberus::mesh

@@ -1,0 +1,62 @@
+#pragma once
+// What one frame draws: the robot's segment meshes placed by forward kinematics in the world
+// (ground) frame, and the overlays (foot traces, contact markers, support polygon).
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dsl/render_config.h"
+#include "mesh/robot_meshes.h"
+#include "model/model.h"
+#include "render/robot_pose.h"
+
+namespace blaberus::render {
+
+struct DrawItem {
+  std::shared_ptr<const mesh::TriangleMesh> mesh;
+  Eigen::Affine3d world = Eigen::Affine3d::Identity();  // mesh -> world (may mirror)
+  std::array<float, 3> colour{0.7f, 0.7f, 0.7f};
+};
+
+// The robot placed in the world at one pose.
+struct PlacedRobot {
+  std::vector<DrawItem> items;
+  std::vector<Eigen::Vector3d> feet;   // foot points per leg (canonical order), world
+  std::vector<bool> in_contact;        // per leg
+  Eigen::AlignedBox3d bounds;          // of every drawn vertex
+  Eigen::Isometry3d body = Eigen::Isometry3d::Identity();  // world <- body as drawn
+};
+
+// Places the robot: segment frames from forward kinematics, each segment's mesh with its
+// offset; with pose.rest_on_ground the lowest vertex ends at z = 0. Contact: the pose's own
+// flags, else the foot mesh within `contact_height` of the ground.
+PlacedRobot place_robot(const model::Model& m, const mesh::RobotMeshes& meshes, const RobotPose& pose, double contact_height);
+
+struct Overlays {
+  std::vector<std::vector<Eigen::Vector3d>> traces;  // per leg, oldest first
+  std::vector<Eigen::Vector3d> contacts;             // on the ground
+  std::vector<Eigen::Vector3d> support_polygon;      // convex, counter-clockwise, on the ground
+  std::string label;                                 // e.g. "t = 1.200 s"
+};
+
+struct Scene {
+  PlacedRobot robot;
+  Overlays overlays;
+  // What a preset camera frames: the robot and its traces.
+  Eigen::AlignedBox3d frame_box() const;
+};
+
+// The 2-D convex hull (x, y) of points, counter-clockwise, at z = 0 (Andrew's monotone chain).
+std::vector<Eigen::Vector3d> support_polygon(const std::vector<Eigen::Vector3d>& points);
+
+// Colours of the six legs' traces, canonical order.
+std::array<float, 3> leg_colour(std::size_t leg);
+
+// A scene at time t of a timeline: the pose, contact markers and support polygon of that
+// moment, foot traces sampled from the timeline's start up to t (`trace_step` apart).
+Scene scene_at(const model::Model& m, const mesh::RobotMeshes& meshes, const Timeline& tl, double t,
+               const dsl::OverlayConfig& ov, double trace_step);
+
+}  // namespace blaberus::render

@@ -1,0 +1,41 @@
+#include "tasks/snapshots.h"
+
+#include <nlohmann/json.hpp>
+
+#include "mesh/robot_meshes.h"
+#include "render/snapshots.h"
+
+namespace blaberus::tasks {
+
+void validate_snapshots(const dsl::LoadedScenario& loaded, const model::Model& model, double start, double end) {
+  const auto& r = loaded.scenario.render;
+  if (!r) return;
+  render::validate_render(*r, start, end, loaded.sources, "render", loaded.file.string());
+  (void)mesh::load_robot_meshes(loaded.scenario.robot, model, &loaded.sources, "robot.");
+}
+
+std::vector<std::filesystem::path> write_snapshots(TaskContext& ctx, const render::Timeline& timeline) {
+  const auto& r = ctx.loaded.scenario.render;
+  if (!r) return {};
+  const auto meshes = mesh::load_robot_meshes(ctx.loaded.scenario.robot, ctx.model, &ctx.loaded.sources, "robot.");
+  ctx.progress.update("render snapshots", 0, 1);
+  const auto files = render::render_timeline(ctx.model, meshes, timeline, *r, ctx.run.snapshots_dir());
+  ctx.progress.finish();
+  auto rel = [&](const std::filesystem::path& p) { return std::filesystem::relative(p, ctx.run.dir()); };
+  nlohmann::ordered_json j;
+  auto list = [&](const std::vector<std::filesystem::path>& ps) {
+    auto a = nlohmann::ordered_json::array();
+    for (const auto& p : ps) a.push_back(rel(p).generic_string());
+    return a;
+  };
+  j["frames"] = list(files.frames);
+  j["contact_sheets"] = list(files.contact_sheets);
+  j["videos"] = list(files.videos);
+  if (!files.video_note.empty()) j["video_note"] = files.video_note;
+  ctx.run.set_field("snapshots", j);
+  std::vector<std::filesystem::path> shown;
+  for (const auto& p : files.contact_sheets.empty() ? files.frames : files.contact_sheets) shown.push_back(rel(p));
+  return shown;
+}
+
+}  // namespace blaberus::tasks

@@ -1,0 +1,21 @@
+#pragma once
+// A scenario's `render:` block, for any task: the task gives its motion as a render::Timeline
+// and gets the snapshot files back for its report.
+#include <filesystem>
+#include <vector>
+
+#include "render/robot_pose.h"
+#include "tasks/task.h"
+
+namespace blaberus::tasks {
+
+// Checks the render block (views, times within [start, end], mesh files) before the run
+// folder exists. Does nothing without a render block.
+void validate_snapshots(const dsl::LoadedScenario& loaded, const model::Model& model, double start, double end);
+
+// Renders the block's frames under the run's snapshots/ and records them in the manifest
+// ("snapshots": frames, contact sheets, videos). Returns the paths, relative to the run
+// folder, to list in the report (contact sheets, or the frames when there is no sheet).
+std::vector<std::filesystem::path> write_snapshots(TaskContext& ctx, const render::Timeline& timeline);
+
+}  // namespace blaberus::tasks
