@@ -27,5 +27,8 @@ struct RunArgs {
   bool quiet = false;
 };
 std::filesystem::path run_scenario(const RunArgs& args);
+void add_render_command(CLI::App& app);   // render a pose or a run moment
+void add_meshes_command(CLI::App& app);   // meshes generate
+void add_export_command(CLI::App& app);   // export urdf
 
 }  // namespace blaberus::cli

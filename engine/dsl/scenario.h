@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dsl/ik_config.h"
+#include "dsl/render_config.h"
 #include "dsl/resolve.h"
 #include "dsl/robot_config.h"
 
@@ -96,6 +97,7 @@ struct Scenario {
   IkTrainTaskConfig ik_train;
   IkValidationTaskConfig ik_validation;
   OutputConfig output;
+  std::optional<RenderConfig> render;
   template <class A>
   void visit(A& a) {
     a.field("schema_version", schema_version, "scenario language version this file is written for", {.required = true, .min = "1", .max = "1"});
@@ -111,6 +113,7 @@ struct Scenario {
     a.field("ik_train", ik_train, "settings of the ik_train task (network training)");
     a.field("ik_validation", ik_validation, "settings of the ik_validation task (the seed's section 3.5)");
     a.field("output", output, "what the run writes");
+    a.field("render", render, "snapshots of the run under snapshots/ (OSMesa): {at: [0.6 s], views: [side, iso]} or {every: 50 ms}");
     a.ignore("params");
   }
 };
