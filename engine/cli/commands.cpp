@@ -13,6 +13,7 @@ void register_commands(CLI::App& app) {
   add_fk_command(app);
   add_scenario_commands(app);
   add_plot_command(app);
+  add_pneumatics_command(app);
 }
 
 }  // namespace blaberus::cli

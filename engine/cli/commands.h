@@ -13,5 +13,6 @@ void add_fk_command(CLI::App& app);
 void add_scenario_commands(CLI::App& app);  // validate, resolve, schema
 void add_run_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_pneumatics_command(CLI::App& app);  // pneumatics fit
 
 }  // namespace blaberus::cli

@@ -23,9 +23,16 @@ using Force = Q<dims::Force>;
 using Pressure = Q<dims::Pressure>;
 using InertiaQ = Q<dims::Inertia>;
 using Velocity = Q<dims::Velocity>;
+using AngularVelocity = Q<dims::AngularVelocity>;
+using Torque = Q<dims::Torque>;
+using Area = Q<dims::Area>;
+using Volume = Q<dims::Volume>;
+using Temperature = Q<dims::Temperature>;
+using SonicConductance = Q<dims::SonicConductance>;
 
 constexpr Length inches(double v) { return {v * 0.0254}; }
 constexpr Angle degrees(double v) { return {v * std::numbers::pi / 180.0}; }
 constexpr Time seconds(double v) { return {v}; }
+constexpr Pressure psi(double v) { return {v * 4.4482216152605 / (0.0254 * 0.0254)}; }
 
 }  // namespace blaberus::dsl

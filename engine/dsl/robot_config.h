@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "dsl/archive.h"
+#include "dsl/pneumatics_config.h"
 
 namespace blaberus::dsl {
 
@@ -127,6 +128,7 @@ struct RobotConfig {
   std::map<std::string, LegTypeConfig> legs;  // leg types: front, middle, rear
   std::map<std::string, RomSet> rom;          // named ROM sets
   std::string default_rom;
+  std::optional<PneumaticsConfig> pneumatics;  // muscles, valves, supply (engine/pneumatics)
   template <class A>
   void visit(A& a) {
     a.field("schema_version", schema_version, "robot file format version", {.min = "1", .max = "1"});
@@ -136,6 +138,7 @@ struct RobotConfig {
     a.field("legs", legs, "leg types front, middle and rear, each described for its right-side leg", {.required = true});
     a.field("rom", rom, "named range-of-motion sets: set -> leg -> joint -> [min, max], in the engine's angle convention", {.required = true});
     a.field("default_rom", default_rom, "ROM set used when a scenario names none", {.required = true});
+    a.field("pneumatics", pneumatics, "muscles, pressure lines, valves and air supply");
     a.ignore("params");
   }
 };

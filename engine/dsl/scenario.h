@@ -12,10 +12,11 @@
 
 namespace blaberus::dsl {
 
-enum class TaskKind { Workspace };
+enum class TaskKind { Workspace, ActuatorTestRig, MuscleForceMap, JointStep };
 template <>
 struct EnumNames<TaskKind> {
-  static constexpr std::array names{std::pair{TaskKind::Workspace, "workspace"}};
+  static constexpr std::array names{std::pair{TaskKind::Workspace, "workspace"}, std::pair{TaskKind::ActuatorTestRig, "actuator_test_rig"},
+                                    std::pair{TaskKind::MuscleForceMap, "muscle_force_map"}, std::pair{TaskKind::JointStep, "joint_step"}};
 };
 
 enum class BackendKind { Kinematic, Bullet, Hardware };
@@ -89,17 +90,27 @@ struct Scenario {
   std::uint64_t seed = 1;
   RobotConfig robot;
   WorkspaceTaskConfig workspace;
+  PneumaticsRunConfig pneumatics;
+  JointControlConfig joint_control;
+  ActuatorRigConfig actuator_test_rig;
+  ForceMapTaskConfig muscle_force_map;
+  JointStepConfig joint_step;
   OutputConfig output;
   template <class A>
   void visit(A& a) {
     a.field("schema_version", schema_version, "scenario language version this file is written for", {.required = true, .min = "1", .max = "1"});
     a.field("name", name, "scenario name (run folders are named after it); default: the file name");
     a.field("description", description, "what the scenario is for");
-    a.field("task", task, "what the scenario does: workspace", {.required = true});
+    a.field("task", task, "what the scenario does: workspace | actuator_test_rig | muscle_force_map | joint_step", {.required = true});
     a.field("backend", backend, "where it runs: kinematic | bullet | hardware");
     a.field("seed", seed, "random seed; the same seed gives the same numbers");
     a.field("robot", robot, "the robot: a robot file (robots/robot5.yaml) or its contents", {.required = true});
     a.field("workspace", workspace, "settings of the workspace task");
+    a.field("pneumatics", pneumatics, "how the run simulates the pneumatics (force and valve models, step, reflex)");
+    a.field("joint_control", joint_control, "joint controllers: position or torque demand to four valve duties");
+    a.field("actuator_test_rig", actuator_test_rig, "settings of the actuator_test_rig task (seed figures 43, 46)");
+    a.field("muscle_force_map", muscle_force_map, "settings of the muscle_force_map task (seed figure 42)");
+    a.field("joint_step", joint_step, "settings of the joint_step task");
     a.field("output", output, "what the run writes");
     a.ignore("params");
   }

@@ -39,6 +39,7 @@ const std::vector<NamedUnit>& unit_table() {
       {"bar", 1e5, dims::Pressure},     {"psi", kPoundForce / (kInch * kInch), dims::Pressure},
       {"atm", 101325.0, dims::Pressure}, {"L", 1e-3, dims::Volume},
       {"J", 1.0, dims::Torque},          {"g0", kStandardGravity, {1, 0, -2, 0}},
+      {"K", 1.0, dims::Temperature},
   };
   return t;
 }
@@ -96,6 +97,8 @@ std::string dim_name(const Dim& d) {
   if (d == dims::Velocity) return "velocity";
   if (d == dims::AngularVelocity) return "angular velocity";
   if (d == dims::Volume) return "volume";
+  if (d == dims::Temperature) return "temperature";
+  if (d == dims::SonicConductance) return "sonic conductance";
   return si_symbol(d);
 }
 
@@ -107,15 +110,25 @@ std::string si_symbol(const Dim& d) {
   if (d == dims::Torque) return "N*m";
   std::string num, den;
   auto term = [](std::string& s, const char* sym, int e) {
-    if (e == 0) return;
     if (!s.empty()) s += "*";
     s += sym;
-    if (std::abs(e) != 1) s += "^" + std::to_string(std::abs(e));
+    if (e != 1) s += "^" + std::to_string(e);
   };
-  const std::pair<const char*, int> parts[] = {{"kg", d.mass}, {"m", d.length}, {"s", d.time}, {"rad", d.angle}};
-  for (auto [sym, e] : parts) term(e > 0 ? num : den, sym, e);
-  if (num.empty()) num = "1";
-  return den.empty() ? num : num + "/" + den;
+  const std::pair<const char*, int> parts[] = {{"kg", d.mass}, {"m", d.length}, {"s", d.time}, {"rad", d.angle}, {"K", d.temperature}};
+  for (auto [sym, e] : parts)
+    if (e > 0) term(num, sym, e);
+  // The printed symbol must parse back: a denominator is one '/' per factor ("s^2/kg/m^2"), and
+  // with nothing above the line the exponents are written negative ("rad^-1").
+  for (auto [sym, e] : parts) {
+    if (e >= 0) continue;
+    if (num.empty()) {
+      den += (den.empty() ? "" : "*") + std::string(sym) + "^" + std::to_string(e);
+    } else {
+      den += "/" + std::string(sym);
+      if (e != -1) den += "^" + std::to_string(-e);
+    }
+  }
+  return num.empty() ? den : num + den;
 }
 
 std::string units_for(const Dim& d) {
@@ -126,6 +139,15 @@ std::string units_for(const Dim& d) {
   if (d == dims::Inertia) s = "kg*m^2, lb*in^2, g*mm^2";
   if (d == dims::Velocity) s = "m/s, in/s, mm/s";
   if (d == dims::AngularVelocity) s = "rad/s, deg/s";
+  if (d == dims::SonicConductance) s = "L/s/bar, m^3/s/Pa, m^4*s/kg";
+  if (d == dims::Area) s = "m^2, cm^2, mm^2, in^2, ft^2";
+  if (d == dims::Volume) s = "m^3, cm^3, mm^3, L, in^3";
+  if (d == dims::Torque) s = "N*m, J, lbf*in, lbf*ft";
+  if (d == Dim{0, 0, 0, -1}) s = "rad^-1, deg^-1";
+  if (d == Dim{0, 0, 1, -1}) s = "s/rad, s/deg";
+  if (d == Dim{-2, -1, 2, 0}) s = "N^-1*m^-1, s^2/kg/m^2";
+  if (d == Dim{0, 1, -1, 0}) s = "kg/s, N*s/m, lbf*s/in";
+  if (d == Dim{2, 1, -1, -1}) s = "kg*m^2/s/rad, N*m*s/rad";
   if (s.empty()) s = si_symbol(d);
   return s;
 }

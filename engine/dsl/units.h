@@ -9,17 +9,17 @@
 
 namespace blaberus::dsl {
 
-// Exponents of length, mass, time and angle.
+// Exponents of length, mass, time, angle and temperature.
 struct Dim {
-  int length = 0, mass = 0, time = 0, angle = 0;
+  int length = 0, mass = 0, time = 0, angle = 0, temperature = 0;
   constexpr bool operator==(const Dim&) const = default;
   constexpr Dim operator*(const Dim& o) const {
-    return {length + o.length, mass + o.mass, time + o.time, angle + o.angle};
+    return {length + o.length, mass + o.mass, time + o.time, angle + o.angle, temperature + o.temperature};
   }
   constexpr Dim operator/(const Dim& o) const {
-    return {length - o.length, mass - o.mass, time - o.time, angle - o.angle};
+    return {length - o.length, mass - o.mass, time - o.time, angle - o.angle, temperature - o.temperature};
   }
-  constexpr Dim pow(int n) const { return {length * n, mass * n, time * n, angle * n}; }
+  constexpr Dim pow(int n) const { return {length * n, mass * n, time * n, angle * n, temperature * n}; }
 };
 
 namespace dims {
@@ -37,6 +37,9 @@ inline constexpr Dim Pressure{-1, 1, -2, 0};
 inline constexpr Dim Inertia{2, 1, 0, 0};
 inline constexpr Dim Area{2, 0, 0, 0};
 inline constexpr Dim Volume{3, 0, 0, 0};
+inline constexpr Dim Temperature{0, 0, 0, 0, 1};
+// ISO 6358 sonic conductance: volume flow per unit upstream pressure, m^3/(s*Pa).
+inline constexpr Dim SonicConductance{4, -1, 1, 0};
 }  // namespace dims
 
 // Human name of a dimension ("length", "angle", "mass*length^2", ...).

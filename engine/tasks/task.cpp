@@ -5,6 +5,9 @@ namespace blaberus::tasks {
 RomRequest requested_rom(const dsl::Scenario& s) {
   switch (s.task) {
     case dsl::TaskKind::Workspace: return {s.workspace.rom, "workspace.rom"};
+    case dsl::TaskKind::ActuatorTestRig:
+    case dsl::TaskKind::MuscleForceMap:
+    case dsl::TaskKind::JointStep: return {};
   }
   return {};
 }
@@ -12,6 +15,9 @@ RomRequest requested_rom(const dsl::Scenario& s) {
 void validate_task(const dsl::LoadedScenario& loaded, const model::Model& model) {
   switch (loaded.scenario.task) {
     case dsl::TaskKind::Workspace: validate_workspace(loaded, model); return;
+    case dsl::TaskKind::ActuatorTestRig: validate_actuator_rig(loaded); return;
+    case dsl::TaskKind::MuscleForceMap: validate_force_map(loaded); return;
+    case dsl::TaskKind::JointStep: validate_joint_step(loaded, model); return;
   }
 }
 
@@ -25,6 +31,9 @@ model::Model compile_and_validate(const dsl::LoadedScenario& loaded) {
 bool run_task(TaskContext& ctx) {
   switch (ctx.loaded.scenario.task) {
     case dsl::TaskKind::Workspace: return run_workspace(ctx);
+    case dsl::TaskKind::ActuatorTestRig: return run_actuator_rig(ctx);
+    case dsl::TaskKind::MuscleForceMap: return run_force_map(ctx);
+    case dsl::TaskKind::JointStep: return run_joint_step(ctx);
   }
   return true;
 }

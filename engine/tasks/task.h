@@ -38,5 +38,11 @@ bool run_task(TaskContext& ctx);
 
 bool run_workspace(TaskContext& ctx);
 void validate_workspace(const dsl::LoadedScenario& loaded, const model::Model& model);
+bool run_actuator_rig(TaskContext& ctx);
+void validate_actuator_rig(const dsl::LoadedScenario& loaded);
+bool run_force_map(TaskContext& ctx);
+void validate_force_map(const dsl::LoadedScenario& loaded);
+bool run_joint_step(TaskContext& ctx);
+void validate_joint_step(const dsl::LoadedScenario& loaded, const model::Model& model);
 
 }  // namespace blaberus::tasks

@@ -151,3 +151,90 @@ rom:
     LM: {beta: [-5 deg, 20 deg], alpha: [-47 deg, -37 deg], cf: [-68 deg, -18 deg], ft: [-40 deg, -10 deg]}
     RR: {beta: [-25 deg, -5 deg], cf: [3 deg, 70 deg], ft: [-25 deg, 25 deg]}
     LR: {beta: [-25 deg, -5 deg], cf: [-70 deg, -3 deg], ft: [-25 deg, 25 deg]}
+
+# Pneumatic actuation (seed chapter 5.2-5.4, section 8.1.2). Pressures: `_gauge` keys are above
+# ambient, `_absolute` keys absolute; the engine works in absolute pressure inside.
+#
+# Muscles: Festo DMSP-20 tubes (the seed's figure 42 muscle). Their force parameters a, b (eq. 40)
+# and the Sarosi coefficients come from `blaberus pneumatics fit` on the DMSP-20 measurements of
+# Martens and Boblan (2017), scenarios/data/festo_dmsp20_force_map.csv; the fit's errors are in
+# the README. r0 is the tube's 10 mm inner radius.
+# ASSUMPTION: the seed gives no muscle lengths, moment arms or lever angles for Robot V. Below,
+# every joint has one lever of radius r perpendicular to its muscles at the middle of the design
+# ROM (reference_angle), muscles at 11 % contraction there, and lengths chosen so the design ROM
+# stays inside the stroke. The flexor turns each joint to larger engine angles.
+# ASSUMPTION: section 8.1.2 says some joints have two flexors or extensors on one pressure line
+# without naming them; here the CF joints of the middle and rear legs (which carry the body in
+# stance) have two extensors on their extensor line.
+pneumatics:
+  muscle_types:
+    dmsp20:
+      r0: 10 mm
+      alpha0: 22 deg       # ASSUMPTION: braid angle at rest; sets the volume (eq. 39) only
+      # `blaberus pneumatics fit` (in-sample / leave-one-pressure-out RMSE: Tondu-Lopez 94.1 / 106.2 N,
+      # Sarosi 6.3 / 6.5 N over the 36 measured points)
+      a: 18.6854
+      b: 11.0379
+      sarosi: {a: 0.000100136 m^2, b: 415.29 N, c: -54.2469, d: -0.00872462 m^2, e: 0.00268083 m^2, f: -310.834 N, min_contraction: 0.0133333}
+      max_contraction: 25%   # Festo data sheet; the seed's figure 42 stops at 20 %
+      max_stretch: 3%        # the seed; Festo allows up to about 5 % pre-stretch
+      buckling: {enabled: false, stiffness: 2e4 N, collapse_force: 40 N, residual: 0.1}
+      fitting_volume: 2 cm^3
+      note: "Festo DMSP-20; a, b and sarosi fitted to Martens and Boblan (2017), appendix A1"
+  valves:
+    flow_model: seed                    # eqs. 41-43
+    area_flow_coefficient: 1.8e-5 ft^2  # A_p*C_q, Nelson (seed section 5.3.2)
+    sonic_conductance: 3.3e-9 m^4*s/kg  # ISO 6358 C equivalent to the above at 20 C (0.33 L/s/bar)
+    critical_ratio: 0.3                 # ISO 6358 b (ASSUMPTION: typical of small solenoid valves)
+    open_delay: 2 ms                    # Matrix series 850 (seed section 5.3.1)
+    close_delay: 5 ms
+  supply:
+    kind: finite
+    regulator_pressure_gauge: 90 psi    # seed section 8.2
+    regulator_conductance: 3e-8 m^4*s/kg  # ASSUMPTION: about nine fully open inlet valves' worth
+    line_volume: 50 cm^3                # ASSUMPTION: manifold and hose
+  pwm_period: 20 ms                     # ASSUMPTION: the seed gives no PWM period
+  polytropic_exponent: 1.2
+  temperature: 293.15 K
+  atmosphere_absolute: 101.325 kPa
+  reflex_tension: 10 N
+  joints:
+    front:
+      gamma: {moment_arm: 0.6 in, reference_angle: -32.16 deg, efficiency: 1.0,
+        flexor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]},
+        extensor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]}}
+      beta: {moment_arm: 1 in, reference_angle: -35 deg, efficiency: 1.0,
+        flexor: {muscles: [{type: dmsp20, nominal_length: 6.5 in, contraction_at_reference: 11%}]},
+        extensor: {muscles: [{type: dmsp20, nominal_length: 6.5 in, contraction_at_reference: 11%}]}}
+      alpha: {moment_arm: 0.6 in, reference_angle: 55 deg, efficiency: 1.0,
+        flexor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]},
+        extensor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]}}
+      cf: {moment_arm: 0.8 in, reference_angle: 25 deg, efficiency: 1.0,
+        flexor: {muscles: [{type: dmsp20, nominal_length: 5 in, contraction_at_reference: 11%}]},
+        extensor: {muscles: [{type: dmsp20, nominal_length: 5 in, contraction_at_reference: 11%}]}}
+      ft: {moment_arm: 0.8 in, reference_angle: 0 deg, efficiency: 1.0,
+        flexor: {muscles: [{type: dmsp20, nominal_length: 5 in, contraction_at_reference: 11%}]},
+        extensor: {muscles: [{type: dmsp20, nominal_length: 5 in, contraction_at_reference: 11%}]}}
+    middle:
+      beta: {moment_arm: 0.6 in, reference_angle: -30 deg, efficiency: 1.0,
+        flexor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]},
+        extensor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]}}
+      alpha: {moment_arm: 0.6 in, reference_angle: 45 deg, efficiency: 1.0,
+        flexor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]},
+        extensor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]}}
+      cf: {moment_arm: 0.6 in, reference_angle: 15 deg, efficiency: 1.0,
+        flexor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]},
+        extensor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}, {type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]}}
+      ft: {moment_arm: 1 in, reference_angle: 0 deg, efficiency: 1.0,
+        flexor: {muscles: [{type: dmsp20, nominal_length: 6.5 in, contraction_at_reference: 11%}]},
+        extensor: {muscles: [{type: dmsp20, nominal_length: 6.5 in, contraction_at_reference: 11%}]}}
+    rear:
+      beta: {moment_arm: 0.6 in, reference_angle: -7.5 deg, efficiency: 1.0,
+        flexor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]},
+        extensor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]}}
+      cf: {moment_arm: 0.6 in, reference_angle: 20 deg, efficiency: 1.0,
+        flexor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]},
+        extensor: {muscles: [{type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}, {type: dmsp20, nominal_length: 4 in, contraction_at_reference: 11%}]}}
+      ft: {moment_arm: 1 in, reference_angle: 0 deg, efficiency: 1.0,
+        flexor: {muscles: [{type: dmsp20, nominal_length: 6.5 in, contraction_at_reference: 11%}]},
+        extensor: {muscles: [{type: dmsp20, nominal_length: 6.5 in, contraction_at_reference: 11%}]}}

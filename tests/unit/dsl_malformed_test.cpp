@@ -97,6 +97,17 @@ const std::vector<BadCase> kCases = {
   {"deep_nesting_unclosed.yaml",     5, {"YAML syntax error"}},
   {"deep_nesting_100.yaml",          4, {"nesting is deeper than 64 levels"}},
   {"alias_bomb.yaml",                4, {"more than 500,000 nodes"}},
+  {"pneumatics_unknown_key.yaml",    8, {"'robot.pneumatics.muscle_types.dmsp20.alpha00'", "unknown key", "did you mean 'alpha0'?"}},
+  {"pneumatics_polytropic_too_high.yaml", 6, {"'robot.pneumatics.polytropic_exponent'", "above the maximum 1.4"}},
+  {"pneumatics_pressure_as_length.yaml", 7, {"'robot.pneumatics.supply.regulator_pressure_gauge'", "'90 in' is a length; expected pressure"}},
+  {"pneumatics_unknown_muscle_type.yaml", 11, {"'robot.pneumatics.joints.front.cf.flexor.muscles[0].type'", "unknown muscle type 'dmsp99'", "dmsp20"}},
+  {"pneumatics_unknown_valve_model.yaml", 5, {"'pneumatics.valve_model'", "did you mean 'switching'?"}},
+  {"joint_step_unknown_joint.yaml",  5, {"'joint_step.joint'", "no joint named 'RF.cff'"}},
+  {"joint_gains_unknown_joint.yaml", 6, {"'joint_control.joint_gains.RM.gamma'", "no joint named 'RM.gamma'"}},
+  {"force_map_missing_file.yaml",    5, {"'muscle_force_map.data'", "no_such_force_map.csv' not found"}},
+  {"force_map_bad_header.yaml",      2, {"expected the header 'pressure_kPa,length_mm,force_N'"}, "csv/bad_header.csv"},
+  {"force_map_bad_number.yaml",      5, {"'26x7' is not a number"}, "csv/bad_number.csv"},
+  {"force_map_negative_force.yaml",  3, {"negative force"}, "csv/negative_force.csv"},
 };
 // clang-format on
 
@@ -269,7 +280,7 @@ TEST_P(MalformedScenario, InProcessLoadThrowsInputError) {
     ASSERT_FALSE(e.diagnostics().empty());
     const auto& d = e.diagnostics().front();
     EXPECT_EQ(d.loc.line, c.line) << e.what();
-    EXPECT_EQ(fs::path(d.loc.file).filename().string(), c.where ? c.where : c.file) << e.what();
+    EXPECT_EQ(fs::path(d.loc.file).filename().string(), fs::path(c.where ? c.where : c.file).filename().string()) << e.what();
     const std::string what = e.what();
     for (const auto& w : c.expect) EXPECT_NE(what.find(w), std::string::npos) << "missing '" << w << "' in:\n" << what;
   } catch (const std::exception& e) {

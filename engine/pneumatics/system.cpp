@@ -1,0 +1,213 @@
+#include "pneumatics/system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace blaberus::pneumatics {
+namespace {
+constexpr double kR = kGasConstantAir;
+}
+
+namespace {
+
+// The line's volume at q; records each muscle's contraction and each span's lever in s.
+double line_geometry(const PneumaticModel& pm, const PressureLine& line, const double* q, double* h_out, double* lever_out,
+                     std::size_t& mi, std::size_t& si) {
+  double v = line.dead_volume;
+  for (const auto& m : line.muscles) {
+    double h = m.h_ref;
+    for (const auto& sp : m.spans) {
+      const double a = sp.mirror * q[sp.joint] - sp.reference;
+      h += sp.shortening * sp.moment_arm * std::sin(a) / m.l0;
+      lever_out[si++] = sp.efficiency * sp.mirror * sp.shortening * sp.moment_arm * std::cos(a);
+    }
+    h_out[mi++] = h;
+    v += muscle_volume(pm.types[static_cast<std::size_t>(m.type)], m.l0, h);
+  }
+  return v;
+}
+
+// Torques from the recorded geometry and the current pressures.
+void torques_from_state(const PneumaticModel& pm, const PneumaticState& s, double* tau, std::size_t n) {
+  std::fill(tau, tau + n, 0.0);
+  std::size_t mi = 0, si = 0;
+  for (std::size_t i = 0; i < pm.lines.size(); ++i) {
+    const double pg = s.lines[i].pressure - pm.atmosphere;
+    for (const auto& m : pm.lines[i].muscles) {
+      const double f = muscle_force(pm.types[static_cast<std::size_t>(m.type)], pm.force_model, pg, s.contraction[mi++]);
+      for (const auto& sp : m.spans) tau[sp.joint] += s.lever[si++] * f;
+    }
+  }
+}
+
+}  // namespace
+
+double line_volume(const PneumaticModel& pm, const PressureLine& line, const double* q) {
+  double v = line.dead_volume;
+  for (const auto& m : line.muscles) v += muscle_volume(pm.types[static_cast<std::size_t>(m.type)], m.l0, muscle_contraction(m, q));
+  return v;
+}
+
+void update_chamber(Chamber& c, double v_new, double dm, double t_in, double n) {
+  if (v_new != c.v) c.p *= std::pow(c.v / v_new, n);
+  c.v = v_new;
+  if (dm > 0.0) {
+    c.p += n * kR * t_in * dm / c.v;
+  } else if (dm < 0.0 && c.m > 0.0) {
+    dm = std::max(dm, -0.999 * c.m);
+    c.p += n * c.p * dm / c.m;  // air leaves at the chamber's own temperature
+  }
+  c.m += dm;
+  c.p = std::max(c.p, 1.0);
+}
+
+PneumaticState initial_state(const PneumaticModel& pm, std::span<const double> q, std::span<const double> gauge_pressures) {
+  PneumaticState s;
+  s.lines.resize(pm.lines.size());
+  std::size_t spans = 0;
+  for (const auto& l : pm.lines)
+    for (const auto& m : l.muscles) spans += m.spans.size();
+  s.contraction.resize(static_cast<std::size_t>(pm.muscle_count()));
+  s.lever.resize(spans);
+  std::size_t mi = 0, si = 0;
+  for (std::size_t i = 0; i < pm.lines.size(); ++i) {
+    auto& l = s.lines[i];
+    l.volume = line_geometry(pm, pm.lines[i], q.data(), s.contraction.data(), s.lever.data(), mi, si);
+    l.pressure = pm.atmosphere + (gauge_pressures.empty() ? 0.0 : gauge_pressures[i]);
+    l.mass = l.pressure * l.volume / (kR * pm.temperature);
+  }
+  s.supply_pressure = pm.supply.regulator_absolute;
+  return s;
+}
+
+void set_duties(const PneumaticModel& pm, PneumaticState& s, std::span<const double> duties) {
+  if (duties.size() != static_cast<std::size_t>(pm.valve_count()))
+    throw std::invalid_argument("set_duties: " + std::to_string(duties.size()) + " duties for " + std::to_string(pm.valve_count()) + " valves");
+  for (std::size_t i = 0; i < s.lines.size(); ++i) {
+    auto& l = s.lines[i];
+    const double in = std::clamp(duties[2 * i], 0.0, 1.0), out = std::clamp(duties[2 * i + 1], 0.0, 1.0);
+    if (in > 0.0 && out > 0.0) {
+      ++s.interlock_conflicts;
+      if (s.interlock_log.size() < kInterlockLogSize) s.interlock_log.push_back({s.t, static_cast<int>(i)});
+      l.duty[0] = l.duty[1] = 0.0;
+    } else {
+      l.duty[0] = in;
+      l.duty[1] = out;
+    }
+  }
+}
+
+double line_gauge_pressure(const PneumaticModel& pm, const PneumaticState& s, int line) {
+  return s.lines[static_cast<std::size_t>(line)].pressure - pm.atmosphere;
+}
+
+namespace {
+
+// Switching model: each valve follows its PWM command, gated so that a valve may only start to
+// open once its partner is fully closed and not commanded (the partner's closing delay included).
+void update_switching_valves(const PneumaticModel& pm, PneumaticState& s, LineState& l) {
+  for (int k = 0; k < 2; ++k) {
+    auto& v = l.valve[k];
+    const auto& other = l.valve[1 - k];
+    bool cmd = pwm_command(l.duty[k], pm.timing.period, s.t);
+    if (cmd && !v.accepted && (other.accepted || other.open)) {
+      if (!v.held) ++s.interlock_deferrals;
+      v.held = true;
+      cmd = false;
+    } else {
+      v.held = false;
+    }
+    update_valve(v, cmd, s.t, pm.timing);
+  }
+}
+
+}  // namespace
+
+void step(const PneumaticModel& pm, const PneumaticOptions& opt, PneumaticState& s, std::span<const double> q, double dt) {
+  const double n = pm.polytropic_exponent, T = pm.temperature;
+  const bool finite = pm.supply.kind == dsl::SupplyKind::Finite;
+  const double ps = finite ? s.supply_pressure : pm.supply.regulator_absolute;
+  double drawn = 0.0;
+  std::size_t mi = 0, si = 0;
+  for (std::size_t i = 0; i < s.lines.size(); ++i) {
+    auto& l = s.lines[i];
+    double open_in = 0.0, open_out = 0.0;
+    if (opt.valve_model == dsl::ValveModelKind::Switching) {
+      update_switching_valves(pm, s, l);
+      open_in = l.valve[0].open ? 1.0 : 0.0;
+      open_out = l.valve[1].open ? 1.0 : 0.0;
+    } else {
+      open_in = effective_duty(l.duty[0], pm.timing);
+      open_out = effective_duty(l.duty[1], pm.timing);
+    }
+    const double v_new = line_geometry(pm, pm.lines[i], q.data(), s.contraction.data(), s.lever.data(), mi, si);
+    // Pressure after the volume change alone (closed chamber: p V^n constant).
+    const double p_vol = v_new == l.volume ? l.pressure : l.pressure * std::pow(l.volume / v_new, n);
+    const double tc = l.mass > 0.0 ? l.pressure * l.volume / (l.mass * kR) : T;
+    double dm_in = 0.0, dm_out = 0.0;
+    if (open_in > 0.0) {
+      dm_in = open_in * mass_flow(pm.flow, ps, T, p_vol, tc) * dt;
+      // An explicit step must not carry the chamber past the supply pressure (or back).
+      const double eq = (ps - p_vol) * v_new / (n * kR * T);
+      dm_in = eq >= 0.0 ? std::min(dm_in, eq) : std::max(dm_in, eq);
+    }
+    if (open_out > 0.0) {
+      dm_out = open_out * mass_flow(pm.flow, p_vol, tc, pm.atmosphere, T) * dt;
+      const double eq = (p_vol - pm.atmosphere) * l.mass / (n * p_vol);
+      dm_out = eq >= 0.0 ? std::min(dm_out, eq) : std::max(dm_out, eq);
+    }
+    Chamber c{p_vol, l.mass, v_new};
+    update_chamber(c, v_new, dm_in - dm_out, T, n);
+    l.pressure = c.p;
+    l.mass = c.m;
+    l.volume = c.v;
+    l.flow[0] = dm_in / dt;
+    l.flow[1] = dm_out / dt;
+    drawn += dm_in;
+  }
+  if (finite) {
+    // The manifold (isothermal): the regulator refills it through its conductance.
+    const double dm_reg = iso6358_mass_flow(pm.supply.conductance, 0.3, pm.supply.regulator_absolute, s.supply_pressure, T) * dt;
+    const double eq = (pm.supply.regulator_absolute - s.supply_pressure) * pm.supply.line_volume / (kR * T);
+    const double reg = std::min(dm_reg, std::max(0.0, eq + drawn));
+    s.supply_pressure += kR * T * (reg - drawn) / pm.supply.line_volume;
+    s.supply_pressure = std::clamp(s.supply_pressure, pm.atmosphere, pm.supply.regulator_absolute);
+    s.supply_flow = reg / dt;
+  } else {
+    s.supply_flow = drawn / dt;
+  }
+  s.t += dt;
+}
+
+void joint_torques(const PneumaticModel& pm, const PneumaticState& s, std::span<const double> q, std::span<double> tau) {
+  std::fill(tau.begin(), tau.end(), 0.0);
+  for (std::size_t i = 0; i < pm.lines.size(); ++i) {
+    const double pg = s.lines[i].pressure - pm.atmosphere;
+    for (const auto& m : pm.lines[i].muscles) {
+      const auto& t = pm.types[static_cast<std::size_t>(m.type)];
+      const double f = muscle_force(t, pm.force_model, pg, muscle_contraction(m, q.data()));
+      add_muscle_torque(m, f, q.data(), tau.data());
+    }
+  }
+}
+
+void advance(const PneumaticModel& pm, const PneumaticOptions& opt, PneumaticState& s, std::span<const double> q,
+             std::span<const double> qdot, double dt, std::span<double> tau) {
+  const int n = std::max(1, static_cast<int>(std::ceil(dt / opt.substep - 1e-9)));
+  const double h = dt / n;
+  auto& qi = s.scratch_q;
+  auto& ti = s.scratch_tau;
+  qi.resize(q.size());
+  ti.resize(tau.size());
+  std::fill(tau.begin(), tau.end(), 0.0);
+  for (int i = 1; i <= n; ++i) {
+    for (std::size_t j = 0; j < qi.size(); ++j) qi[j] = q[j] + qdot[j] * h * i;
+    step(pm, opt, s, qi, h);
+    torques_from_state(pm, s, ti.data(), ti.size());
+    for (std::size_t j = 0; j < tau.size(); ++j) tau[j] += ti[j] / n;
+  }
+}
+
+}  // namespace blaberus::pneumatics

@@ -1,0 +1,62 @@
+// The three pneumatic scenarios run end to end and write what a researcher reads.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "test_support.h"
+
+namespace blaberus {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json run_scenario(const std::string& name, const std::string& extra = "") {
+  const auto out = test::fresh_temp_dir(name);
+  const auto r = test::run_cli("run scenarios/" + name + ".yaml --quiet --out '" + out.string() + "' " + extra);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"metrics.json", "report.md", "manifest.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_FALSE(fs::is_empty(out / "figures"));
+  std::ifstream in(out / "metrics.json");
+  auto j = nlohmann::json::parse(in);
+  fs::remove_all(out);
+  return j;
+}
+
+double value(const nlohmann::json& m, const std::string& key) {
+  EXPECT_TRUE(m.contains(key)) << key;
+  return m.contains(key) && m[key]["value"].is_number() ? m[key]["value"].get<double>() : NAN;
+}
+
+TEST(PneumaticScenarios, TestRigShortensMoreAtHigherPressure) {
+  const auto m = run_scenario("actuator_test_rig");
+  double last = 1e9;
+  for (const char* p : {"30 psi", "50 psi", "70 psi", "90 psi"}) {
+    const double l = value(m, std::string("final length at ") + p);
+    EXPECT_LT(l, last) << p;
+    EXPECT_GT(l, 300 * 0.74) << p;  // never beyond the stroke
+    last = l;
+  }
+}
+
+TEST(PneumaticScenarios, ForceMapReportsBothErrorsOfBothModels) {
+  const auto m = run_scenario("muscle_force_map");
+  EXPECT_LT(value(m, "sarosi RMSE, leave-one-pressure-out"), value(m, "tondu_lopez RMSE, leave-one-pressure-out"));
+  EXPECT_GE(value(m, "sarosi RMSE, leave-one-pressure-out"), value(m, "sarosi RMSE, refitted (in-sample)"));
+}
+
+TEST(PneumaticScenarios, JointStepTracksAndTheReflexCutsTheDelay) {
+  const auto m = run_scenario("joint_step");
+  EXPECT_LT(std::abs(value(m, "final error, with reflex")), 2.0);
+  EXPECT_LT(std::abs(value(m, "final error, without reflex")), 2.0);
+  EXPECT_LT(value(m, "delay to 10 % of the step, with reflex"), value(m, "delay to 10 % of the step, without reflex"));
+  EXPECT_EQ(value(m, "interlock conflicts, with reflex"), 0.0);
+}
+
+TEST(PneumaticScenarios, SwitchingValvesRunTheJointStepToo) {
+  const auto m = run_scenario("joint_step", "--set pneumatics.valve_model=switching --set pneumatics.substep=0.1ms");
+  EXPECT_LT(std::abs(value(m, "final error, with reflex")), 2.0);
+}
+
+}  // namespace
+}  // namespace blaberus
