@@ -17,6 +17,7 @@ void register_commands(CLI::App& app) {
   add_render_command(app);
   add_meshes_command(app);
   add_export_command(app);
+  add_pneumatics_command(app);
 }
 
 }  // namespace blaberus::cli

@@ -15,6 +15,7 @@
 
 #include "dsl/archive.h"
 #include "dsl/mesh_config.h"
+#include "dsl/pneumatics_config.h"
 
 namespace blaberus::dsl {
 
@@ -129,6 +130,7 @@ struct RobotConfig {
   std::map<std::string, RomSet> rom;          // named ROM sets
   std::string default_rom;
   RobotMeshesConfig meshes;
+  std::optional<PneumaticsConfig> pneumatics;  // muscles, valves, supply (engine/pneumatics)
   template <class A>
   void visit(A& a) {
     a.field("schema_version", schema_version, "robot file format version", {.min = "1", .max = "1"});
@@ -139,6 +141,7 @@ struct RobotConfig {
     a.field("rom", rom, "named range-of-motion sets: set -> leg -> joint -> [min, max], in the engine's angle convention", {.required = true});
     a.field("default_rom", default_rom, "ROM set used when a scenario names none", {.required = true});
     a.field("meshes", meshes, "meshes drawing each segment (renderer, URDF export); segments without one use generated meshes");
+    a.field("pneumatics", pneumatics, "muscles, pressure lines, valves and air supply");
     a.ignore("params");
   }
 };

@@ -14,11 +14,13 @@
 
 namespace blaberus::dsl {
 
-enum class TaskKind { Workspace, IkGrid, IkTrain, IkValidation };
+enum class TaskKind { Workspace, IkGrid, IkTrain, IkValidation, ActuatorTestRig, MuscleForceMap, JointStep };
 template <>
 struct EnumNames<TaskKind> {
   static constexpr std::array names{std::pair{TaskKind::Workspace, "workspace"}, std::pair{TaskKind::IkGrid, "ik_grid"},
-                                    std::pair{TaskKind::IkTrain, "ik_train"}, std::pair{TaskKind::IkValidation, "ik_validation"}};
+                                    std::pair{TaskKind::IkTrain, "ik_train"}, std::pair{TaskKind::IkValidation, "ik_validation"},
+                                    std::pair{TaskKind::ActuatorTestRig, "actuator_test_rig"},
+                                    std::pair{TaskKind::MuscleForceMap, "muscle_force_map"}, std::pair{TaskKind::JointStep, "joint_step"}};
 };
 
 enum class BackendKind { Kinematic, Bullet, Hardware };
@@ -96,6 +98,11 @@ struct Scenario {
   IkGridTaskConfig ik_grid;
   IkTrainTaskConfig ik_train;
   IkValidationTaskConfig ik_validation;
+  PneumaticsRunConfig pneumatics;
+  JointControlConfig joint_control;
+  ActuatorRigConfig actuator_test_rig;
+  ForceMapTaskConfig muscle_force_map;
+  JointStepConfig joint_step;
   OutputConfig output;
   std::optional<RenderConfig> render;
   template <class A>
@@ -103,7 +110,7 @@ struct Scenario {
     a.field("schema_version", schema_version, "scenario language version this file is written for", {.required = true, .min = "1", .max = "1"});
     a.field("name", name, "scenario name (run folders are named after it); default: the file name");
     a.field("description", description, "what the scenario is for");
-    a.field("task", task, "what the scenario does: workspace | ik_grid | ik_train | ik_validation", {.required = true});
+    a.field("task", task, "what the scenario does: workspace | ik_grid | ik_train | ik_validation | actuator_test_rig | muscle_force_map | joint_step", {.required = true});
     a.field("backend", backend, "where it runs: kinematic | bullet | hardware");
     a.field("seed", seed, "random seed; the same seed gives the same numbers");
     a.field("robot", robot, "the robot: a robot file (robots/robot5.yaml) or its contents", {.required = true});
@@ -112,6 +119,11 @@ struct Scenario {
     a.field("ik_grid", ik_grid, "settings of the ik_grid task (reachable-point grids)");
     a.field("ik_train", ik_train, "settings of the ik_train task (network training)");
     a.field("ik_validation", ik_validation, "settings of the ik_validation task (the seed's section 3.5)");
+    a.field("pneumatics", pneumatics, "how the run simulates the pneumatics (force and valve models, step, reflex)");
+    a.field("joint_control", joint_control, "joint controllers: position or torque demand to four valve duties");
+    a.field("actuator_test_rig", actuator_test_rig, "settings of the actuator_test_rig task (seed figures 43, 46)");
+    a.field("muscle_force_map", muscle_force_map, "settings of the muscle_force_map task (seed figure 42)");
+    a.field("joint_step", joint_step, "settings of the joint_step task");
     a.field("output", output, "what the run writes");
     a.field("render", render, "snapshots of the run under snapshots/ (OSMesa): {at: [0.6 s], views: [side, iso]} or {every: 50 ms}");
     a.ignore("params");

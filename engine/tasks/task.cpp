@@ -8,6 +8,9 @@ RomRequest requested_rom(const dsl::Scenario& s) {
     case dsl::TaskKind::IkGrid: return {s.ik_grid.rom, "ik_grid.rom"};
     case dsl::TaskKind::IkTrain: return {s.ik_train.rom, "ik_train.rom"};
     case dsl::TaskKind::IkValidation: return {s.ik_validation.rom, "ik_validation.rom"};
+    case dsl::TaskKind::ActuatorTestRig:
+    case dsl::TaskKind::MuscleForceMap:
+    case dsl::TaskKind::JointStep: return {};
   }
   return {};
 }
@@ -18,6 +21,9 @@ void validate_task(const dsl::LoadedScenario& loaded, const model::Model& model)
     case dsl::TaskKind::IkGrid: validate_ik_grid(loaded, model); return;
     case dsl::TaskKind::IkTrain: validate_ik_train(loaded, model); return;
     case dsl::TaskKind::IkValidation: validate_ik_validation(loaded, model); return;
+    case dsl::TaskKind::ActuatorTestRig: validate_actuator_rig(loaded); return;
+    case dsl::TaskKind::MuscleForceMap: validate_force_map(loaded); return;
+    case dsl::TaskKind::JointStep: validate_joint_step(loaded, model); return;
   }
 }
 
@@ -34,6 +40,9 @@ bool run_task(TaskContext& ctx) {
     case dsl::TaskKind::IkGrid: return run_ik_grid(ctx);
     case dsl::TaskKind::IkTrain: return run_ik_train(ctx);
     case dsl::TaskKind::IkValidation: return run_ik_validation(ctx);
+    case dsl::TaskKind::ActuatorTestRig: return run_actuator_rig(ctx);
+    case dsl::TaskKind::MuscleForceMap: return run_force_map(ctx);
+    case dsl::TaskKind::JointStep: return run_joint_step(ctx);
   }
   return true;
 }

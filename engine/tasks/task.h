@@ -47,5 +47,11 @@ void validate_ik_validation(const dsl::LoadedScenario& loaded, const model::Mode
 
 // Where `blaberus ik train` installs the weights.json an ik_train run writes.
 std::filesystem::path ik_train_install_path(const dsl::LoadedScenario& loaded);
+bool run_actuator_rig(TaskContext& ctx);
+void validate_actuator_rig(const dsl::LoadedScenario& loaded);
+bool run_force_map(TaskContext& ctx);
+void validate_force_map(const dsl::LoadedScenario& loaded);
+bool run_joint_step(TaskContext& ctx);
+void validate_joint_step(const dsl::LoadedScenario& loaded, const model::Model& model);
 
 }  // namespace blaberus::tasks
