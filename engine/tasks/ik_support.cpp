@@ -12,11 +12,6 @@ constexpr double kIn = 0.0254;
 using dsl::Length;
 }
 
-SourceLoc source_of(const dsl::LoadedScenario& loaded, const std::string& key) {
-  auto it = loaded.sources.find(key);
-  return it != loaded.sources.end() ? it->second : SourceLoc{loaded.file.string(), 0, 0};
-}
-
 std::filesystem::path path_from(const dsl::LoadedScenario& loaded, const std::string& key, const std::string& value) {
   const std::filesystem::path p(value);
   if (p.is_absolute()) return p;

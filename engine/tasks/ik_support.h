@@ -11,9 +11,6 @@
 
 namespace blaberus::tasks {
 
-// Where `key` was written (for error messages), or the scenario file.
-SourceLoc source_of(const dsl::LoadedScenario& loaded, const std::string& key);
-
 // A path written under `key`, relative to the directory of the file it was written in.
 std::filesystem::path path_from(const dsl::LoadedScenario& loaded, const std::string& key, const std::string& value);
 

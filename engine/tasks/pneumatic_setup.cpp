@@ -1,21 +1,11 @@
 #include "tasks/pneumatic_setup.h"
+#include "tasks/task.h"
 
 #include <fmt/format.h>
 
 #include "common/atomic_file.h"
 
 namespace blaberus::tasks {
-
-SourceLoc source_of(const dsl::LoadedScenario& loaded, const std::string& key) {
-  std::string p = key;
-  while (!p.empty()) {
-    if (auto it = loaded.sources.find(p); it != loaded.sources.end()) return it->second;
-    const auto dot = p.find_last_of(".[");
-    if (dot == std::string::npos) break;
-    p = p.substr(0, dot);
-  }
-  return {loaded.file.string(), 0, 0};
-}
 
 pneumatics::PneumaticModel scenario_pneumatics(const dsl::LoadedScenario& loaded, const model::Model& model, bool announce) {
   const auto& robot = loaded.scenario.robot;

@@ -26,6 +26,5 @@ pneumatics::MuscleType scenario_muscle_type(const dsl::LoadedScenario& loaded, c
 void write_columns_csv(const std::filesystem::path& path, const std::vector<std::string>& header,
                        const std::vector<const std::vector<double>*>& columns);
 
-SourceLoc source_of(const dsl::LoadedScenario& loaded, const std::string& key);
 
 }  // namespace blaberus::tasks

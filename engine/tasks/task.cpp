@@ -2,6 +2,18 @@
 
 namespace blaberus::tasks {
 
+SourceLoc source_of(const dsl::LoadedScenario& loaded, const std::string& key) {
+  std::string p = key;
+  while (!p.empty()) {
+    if (auto it = loaded.sources.find(p); it != loaded.sources.end()) return it->second;
+    const auto dot = p.find_last_of(".[");
+    if (dot == std::string::npos) break;
+    p = p.substr(0, dot);
+  }
+  return {loaded.file.string(), 0, 0};
+}
+
+
 RomRequest requested_rom(const dsl::Scenario& s) {
   switch (s.task) {
     case dsl::TaskKind::Workspace: return {s.workspace.rom, "workspace.rom"};

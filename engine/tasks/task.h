@@ -18,6 +18,10 @@ struct TaskContext {
   const std::atomic<bool>& stop;  // set by SIGINT; a task checks it and returns early
 };
 
+// Where `key` (or the nearest enclosing key written in a file) was written, for error
+// messages; the scenario file if none was.
+SourceLoc source_of(const dsl::LoadedScenario& loaded, const std::string& key);
+
 // The ROM set a scenario's task asks for ("" = the robot's default) and the key path that
 // names it ("workspace.rom"), for error locations.
 struct RomRequest {
