@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "dsl/archive.h"
+#include "dsl/robot_config.h"
+#include "model/model.h"
 
 namespace blaberus::cli {
 
@@ -22,5 +24,15 @@ bool read_cli_quantity(const std::string& text, const SourceLoc& loc, const std:
   diags.insert(diags.end(), ctx.diags.begin(), ctx.diags.end());
   return ctx.diags.empty();
 }
+
+// A robot file named on the command line, with its --set overrides, compiled with a ROM set
+// ("" = its default; `rom_key` names the option for errors).
+struct RobotArgsLoaded {
+  dsl::RobotConfig cfg;
+  dsl::SourceMap sources;
+  model::Model model;
+};
+RobotArgsLoaded load_robot_args(const std::string& file, const std::vector<std::string>& sets, const std::string& rom = "",
+                                const std::string& rom_key = "--rom");
 
 }  // namespace blaberus::cli

@@ -1,6 +1,7 @@
 // blaberus export urdf: the robot model as URDF for ROS tools.
 #include <fmt/format.h>
 
+#include "cli/cli_values.h"
 #include "cli/commands.h"
 #include "common/atomic_file.h"
 #include "dsl/scenario.h"
@@ -19,12 +20,9 @@ struct ExportArgs {
 };
 
 void run_urdf(const ExportArgs& a) {
-  std::vector<dsl::Override> overrides;
-  for (const auto& s : a.sets) overrides.push_back(dsl::parse_override(s));
-  dsl::SourceMap sources;
-  const auto cfg = dsl::load_robot(a.robot, overrides, &sources);
-  const auto m = model::compile_model(cfg, a.rom, &sources, "--rom");
-  const auto meshes = mesh::load_robot_meshes(cfg, m, &sources, "robot.");
+  const auto robot = load_robot_args(a.robot, a.sets, a.rom);
+  const auto& m = robot.model;
+  const auto meshes = mesh::load_robot_meshes(robot.cfg, m, &robot.sources, "robot.");
   urdf::UrdfOptions o;
   o.mesh_prefix = a.mesh_prefix;
   write_file_atomic(a.out, urdf::export_urdf(m, meshes, o));

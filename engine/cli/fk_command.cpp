@@ -55,11 +55,8 @@ std::vector<double> parse_angles(const model::LegModel& leg, const std::string& 
 }
 
 void run_fk(const FkArgs& a) {
-  std::vector<dsl::Override> overrides;
-  for (const auto& s : a.sets) overrides.push_back(dsl::parse_override(s));
-  dsl::SourceMap sources;
-  const auto cfg = dsl::load_robot(a.robot, overrides, &sources);
-  const auto m = model::compile_model(cfg, "", &sources);
+  const auto robot = load_robot_args(a.robot, a.sets);
+  const auto& m = robot.model;
   const auto& leg = m.leg(a.leg);
   dsl::Node conv;
   conv.kind = dsl::Node::Kind::Scalar;

@@ -61,11 +61,8 @@ Eigen::Vector3d parse_target(const std::string& text) {
 }
 
 void run_solve(const SolveArgs& a) {
-  std::vector<dsl::Override> overrides;
-  for (const auto& s : a.sets) overrides.push_back(dsl::parse_override(s));
-  dsl::SourceMap sources;
-  const auto cfg = dsl::load_robot(a.robot, overrides, &sources);
-  const auto m = model::compile_model(cfg, a.rom, &sources, "--rom");
+  const auto robot = load_robot_args(a.robot, a.sets, a.rom);
+  const auto& m = robot.model;
   const auto& leg = m.leg(a.leg);
   const Eigen::Vector3d target = parse_target(a.target);
   if (a.method != "mmp" && a.method != "nn")

@@ -1,6 +1,7 @@
 // blaberus meshes generate: write the parametric segment meshes of a robot file.
 #include <fmt/format.h>
 
+#include "cli/cli_values.h"
 #include "cli/commands.h"
 #include "common/errors.h"
 #include "dsl/scenario.h"
@@ -18,19 +19,12 @@ struct MeshesArgs {
 };
 
 void run_generate(const MeshesArgs& a) {
-  std::vector<dsl::Override> overrides;
-  for (const auto& s : a.sets) overrides.push_back(dsl::parse_override(s));
-  dsl::SourceMap sources;
-  const auto cfg = dsl::load_robot(a.robot, overrides, &sources);
-  const auto m = model::compile_model(cfg, "", &sources);
-  dsl::Node n;
-  n.kind = dsl::Node::Kind::Scalar;
-  n.scalar = a.unit;
-  n.loc = {"--unit", 0, 0};
-  dsl::ParseContext ctx;
+  const auto robot = load_robot_args(a.robot, a.sets);
+  const auto& m = robot.model;
   dsl::Length unit;
-  dsl::read_value(n, unit, "--unit", ctx, {.min = "0.001 mm"});
-  if (!ctx.diags.empty()) throw InputError(std::move(ctx.diags));
+  std::vector<Diagnostic> diags;
+  if (!read_cli_quantity(a.unit, {"--unit", 0, 0}, "--unit", unit, diags)) throw InputError(std::move(diags));
+  if (!(unit.si > 0)) throw InputError(SourceLoc{"--unit", 0, 0}, "--unit", "the file unit must be a positive length", "e.g. --unit \"1 mm\"");
   const auto files = mesh::write_generated_meshes(m, a.out, mesh::parse_mesh_format(a.format), unit.si);
   fmt::print("{} meshes of {} (model {}) in {}, one file unit = {}:\n", files.size(), m.name, m.fingerprint, a.out, a.unit);
   for (const auto& f : files) fmt::print("  {:<18} {}\n", f.key, f.file.string());

@@ -69,6 +69,19 @@ template <class T> struct is_optional<std::optional<T>> : std::true_type {};
 // Where each resolved value came from, by key path; compile steps use it to point at the file.
 using SourceMap = std::map<std::string, SourceLoc>;
 
+// Where `path` was written, or the nearest enclosing key that was ("a.b[2].c" -> "a.b[2]" ->
+// "a.b" -> "a"); an empty location if none was.
+inline SourceLoc nearest_source(const SourceMap& sources, const std::string& path) {
+  std::string p = path;
+  while (!p.empty()) {
+    if (auto it = sources.find(p); it != sources.end()) return it->second;
+    const auto cut = p.find_last_of(".[");
+    if (cut == std::string::npos) break;
+    p = p.substr(0, cut);
+  }
+  return {};
+}
+
 struct ParseContext {
   std::vector<Diagnostic> diags;
   SourceMap sources;

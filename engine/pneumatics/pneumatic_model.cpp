@@ -18,17 +18,7 @@ struct Compiler {
   const dsl::SourceMap* sources;
   std::vector<Diagnostic> diags;
 
-  SourceLoc loc(const std::string& path) const {
-    if (!sources) return {};
-    std::string p = path;
-    while (!p.empty()) {
-      if (auto it = sources->find(p); it != sources->end()) return it->second;
-      const auto dot = p.find_last_of(".[");
-      if (dot == std::string::npos) break;
-      p = p.substr(0, dot);
-    }
-    return {};
-  }
+  SourceLoc loc(const std::string& path) const { return sources ? dsl::nearest_source(*sources, path) : SourceLoc{}; }
   void error(const std::string& path, std::string msg, std::string hint = {}) {
     diags.push_back({loc(path), path, std::move(msg), std::move(hint)});
   }

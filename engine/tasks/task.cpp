@@ -3,14 +3,8 @@
 namespace blaberus::tasks {
 
 SourceLoc source_of(const dsl::LoadedScenario& loaded, const std::string& key) {
-  std::string p = key;
-  while (!p.empty()) {
-    if (auto it = loaded.sources.find(p); it != loaded.sources.end()) return it->second;
-    const auto dot = p.find_last_of(".[");
-    if (dot == std::string::npos) break;
-    p = p.substr(0, dot);
-  }
-  return {loaded.file.string(), 0, 0};
+  const SourceLoc loc = dsl::nearest_source(loaded.sources, key);
+  return loc.file.empty() ? SourceLoc{loaded.file.string(), 0, 0} : loc;
 }
 
 
