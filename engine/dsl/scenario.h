@@ -7,17 +7,19 @@
 #include <string>
 #include <vector>
 
+#include "dsl/gait_config.h"
 #include "dsl/ik_config.h"
 #include "dsl/resolve.h"
 #include "dsl/robot_config.h"
 
 namespace blaberus::dsl {
 
-enum class TaskKind { Workspace, IkGrid, IkTrain, IkValidation };
+enum class TaskKind { Workspace, IkGrid, IkTrain, IkValidation, Gait };
 template <>
 struct EnumNames<TaskKind> {
   static constexpr std::array names{std::pair{TaskKind::Workspace, "workspace"}, std::pair{TaskKind::IkGrid, "ik_grid"},
-                                    std::pair{TaskKind::IkTrain, "ik_train"}, std::pair{TaskKind::IkValidation, "ik_validation"}};
+                                    std::pair{TaskKind::IkTrain, "ik_train"}, std::pair{TaskKind::IkValidation, "ik_validation"},
+                                    std::pair{TaskKind::Gait, "gait"}};
 };
 
 enum class BackendKind { Kinematic, Bullet, Hardware };
@@ -95,13 +97,14 @@ struct Scenario {
   IkGridTaskConfig ik_grid;
   IkTrainTaskConfig ik_train;
   IkValidationTaskConfig ik_validation;
+  GaitConfig gait;
   OutputConfig output;
   template <class A>
   void visit(A& a) {
     a.field("schema_version", schema_version, "scenario language version this file is written for", {.required = true, .min = "1", .max = "1"});
     a.field("name", name, "scenario name (run folders are named after it); default: the file name");
     a.field("description", description, "what the scenario is for");
-    a.field("task", task, "what the scenario does: workspace | ik_grid | ik_train | ik_validation", {.required = true});
+    a.field("task", task, "what the scenario does: workspace | ik_grid | ik_train | ik_validation | gait", {.required = true});
     a.field("backend", backend, "where it runs: kinematic | bullet | hardware");
     a.field("seed", seed, "random seed; the same seed gives the same numbers");
     a.field("robot", robot, "the robot: a robot file (robots/robot5.yaml) or its contents", {.required = true});
@@ -110,6 +113,7 @@ struct Scenario {
     a.field("ik_grid", ik_grid, "settings of the ik_grid task (reachable-point grids)");
     a.field("ik_train", ik_train, "settings of the ik_train task (network training)");
     a.field("ik_validation", ik_validation, "settings of the ik_validation task (the seed's section 3.5)");
+    a.field("gait", gait, "settings of the gait task (foot paths, tripod, Cruse network, kinematic plant)");
     a.field("output", output, "what the run writes");
     a.ignore("params");
   }

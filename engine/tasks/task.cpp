@@ -8,6 +8,7 @@ RomRequest requested_rom(const dsl::Scenario& s) {
     case dsl::TaskKind::IkGrid: return {s.ik_grid.rom, "ik_grid.rom"};
     case dsl::TaskKind::IkTrain: return {s.ik_train.rom, "ik_train.rom"};
     case dsl::TaskKind::IkValidation: return {s.ik_validation.rom, "ik_validation.rom"};
+    case dsl::TaskKind::Gait: return {s.gait.rom, "gait.rom"};
   }
   return {};
 }
@@ -18,6 +19,7 @@ void validate_task(const dsl::LoadedScenario& loaded, const model::Model& model)
     case dsl::TaskKind::IkGrid: validate_ik_grid(loaded, model); return;
     case dsl::TaskKind::IkTrain: validate_ik_train(loaded, model); return;
     case dsl::TaskKind::IkValidation: validate_ik_validation(loaded, model); return;
+    case dsl::TaskKind::Gait: validate_gait(loaded, model); return;
   }
 }
 
@@ -34,6 +36,7 @@ bool run_task(TaskContext& ctx) {
     case dsl::TaskKind::IkGrid: return run_ik_grid(ctx);
     case dsl::TaskKind::IkTrain: return run_ik_train(ctx);
     case dsl::TaskKind::IkValidation: return run_ik_validation(ctx);
+    case dsl::TaskKind::Gait: return run_gait(ctx);
   }
   return true;
 }

@@ -45,6 +45,9 @@ void validate_ik_train(const dsl::LoadedScenario& loaded, const model::Model& mo
 bool run_ik_validation(TaskContext& ctx);
 void validate_ik_validation(const dsl::LoadedScenario& loaded, const model::Model& model);
 
+bool run_gait(TaskContext& ctx);
+void validate_gait(const dsl::LoadedScenario& loaded, const model::Model& model);
+
 // Where `blaberus ik train` installs the weights.json an ik_train run writes.
 std::filesystem::path ik_train_install_path(const dsl::LoadedScenario& loaded);
 

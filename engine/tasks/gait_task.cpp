@@ -1,0 +1,202 @@
+// The gait task: a pre-planned tripod or the Cruse network drives all six legs through IK on
+// the kinematic plant. Writes signals, gait events, metrics, the footfall diagram (figures 33
+// and 37), the foot paths relative to the BC joints (figures 34 and 38) and the PEP targets.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "common/atomic_file.h"
+#include "gait/metrics.h"
+#include "plot/figure.h"
+#include "record/signal_files.h"
+#include "tasks/figure_formats.h"
+#include "tasks/gait_sim.h"
+#include "tasks/ik_support.h"
+
+namespace blaberus::tasks {
+namespace {
+
+constexpr double kIn = 0.0254;
+
+void write_events_csv(const std::filesystem::path& path, const model::Model& model, const std::vector<gait::GaitEvent>& events) {
+  AtomicOutput out(path);
+  out.stream() << "t [s],leg,event,x [in]\n";
+  for (const auto& e : events)
+    out.stream() << fmt::format("{:.6f},{},{},{:.6f}\n", e.t, model.legs[static_cast<std::size_t>(e.leg)].name,
+                                e.liftoff ? "liftoff" : "touchdown", e.x / kIn);
+  out.commit();
+}
+
+// Swing as thick bars, one row per leg (RF at the top), like the seed's footfall figures.
+plot::Figure footfall(const model::Model& model, const GaitSimResult& r) {
+  plot::Figure f;
+  f.title = "Footfall pattern: bars are swing (rows from the top: RF RM RR LF LM LR)";
+  f.xlabel = "t [s]";
+  f.ylabel = "leg row (6 = RF ... 1 = LR)";
+  f.ylim = std::pair{0.3, 6.7};
+  f.height_px = 500;
+  const int n = static_cast<int>(model.legs.size());
+  for (int l = 0; l < n; ++l) {
+    plot::Series s;
+    s.label = model.legs[static_cast<std::size_t>(l)].name;
+    s.width = 8;
+    s.colour = l;
+    const double row = n - l;
+    std::optional<double> up;
+    bool initial_swing = true;
+    for (const auto& e : r.events) {
+      if (e.leg != l) continue;
+      if (e.liftoff) up = e.t;
+      else {
+        const double from = up ? *up : (initial_swing ? 0.0 : e.t);
+        s.x.insert(s.x.end(), {from, e.t, std::nan("")});
+        s.y.insert(s.y.end(), {row, row, std::nan("")});
+        up.reset();
+      }
+      initial_swing = false;
+    }
+    if (up) {
+      s.x.insert(s.x.end(), {*up, r.end_time});
+      s.y.insert(s.y.end(), {row, row});
+    }
+    f.series.push_back(std::move(s));
+  }
+  return f;
+}
+
+plot::MultiFigure foot_paths(const model::Model& model, const GaitSimResult& r) {
+  plot::MultiFigure m;
+  m.title = "Foot paths relative to the BC joints (side view): commanded and measured";
+  m.height_px = 1900;
+  for (std::size_t l = 0; l < model.legs.size(); ++l) {
+    plot::Figure f;
+    f.xlabel = "x [in]";
+    f.ylabel = model.legs[l].name + " z [in]";
+    f.equal_aspect = true;
+    plot::Series c, a;
+    c.label = "commanded";
+    a.label = "measured (FK)";
+    a.style = plot::Series::Style::Points;
+    a.width = 1.0;
+    for (std::size_t k = 0; k < r.t.size(); ++k) {
+      c.x.push_back(r.target[l][k].x() / kIn);
+      c.y.push_back(r.target[l][k].z() / kIn);
+      a.x.push_back(r.foot[l][k].x() / kIn);
+      a.y.push_back(r.foot[l][k].z() / kIn);
+    }
+    f.series.push_back(std::move(c));
+    f.series.push_back(std::move(a));
+    m.panels.push_back(std::move(f));
+  }
+  return m;
+}
+
+plot::Figure pep_traces(const model::Model& model, const GaitSimResult& r) {
+  plot::Figure f;
+  f.title = "PEP targets (nominal PEP shifted by the summed influences, clamped)";
+  f.xlabel = "t [s]";
+  f.ylabel = "PEP target x [in]";
+  for (std::size_t l = 0; l < model.legs.size(); ++l) {
+    plot::Series s;
+    s.label = model.legs[l].name;
+    s.x = r.t;
+    for (double v : r.pep[l]) s.y.push_back(v / kIn);
+    f.series.push_back(std::move(s));
+  }
+  return f;
+}
+
+}  // namespace
+
+void validate_gait(const dsl::LoadedScenario& loaded, const model::Model& model) {
+  const auto& g = loaded.scenario.gait;
+  std::vector<Diagnostic> diags;
+  auto bad = [&](const std::string& key, const std::string& msg, const std::string& hint) {
+    diags.push_back({source_of(loaded, key), key, msg, hint});
+  };
+  if (!g.cruse.initial_phases.empty() && g.cruse.initial_phases.size() != model.legs.size())
+    bad("gait.cruse.initial_phases", fmt::format("{} phases given for {} legs", g.cruse.initial_phases.size(), model.legs.size()),
+        "one phase per leg in the order RF, RM, RR, LF, LM, LR");
+  if (g.generator == dsl::GaitGenerator::Tripod)
+    for (std::size_t i = 0; i < g.timeline.size(); ++i)
+      if (g.timeline[i].speed)
+        bad(fmt::format("gait.timeline[{}].speed", i), "the pre-planned tripod has a fixed period; speed events need the Cruse network",
+            "set gait.generator: cruse, or change gait.tripod.period");
+  for (std::size_t i = 0; i < g.timeline.size(); ++i)
+    if (g.timeline[i].at.si > g.duration.si)
+      bad(fmt::format("gait.timeline[{}].at", i), "the event comes after the end of the run", "");
+  const double ratio = g.control_rate.si / g.log_rate.si;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1)
+    bad("gait.log_rate", "the log rate does not divide the control rate", "e.g. control 1 kHz, log 100 Hz");
+  const double delay_ticks = g.plant.delay.si * g.control_rate.si;
+  if (std::abs(delay_ticks - std::round(delay_ticks)) > 1e-6)
+    bad("gait.plant.delay", "the delay is not a whole number of control periods", "");
+  std::vector<std::string> legs;
+  for (const auto& l : model.legs) legs.push_back(l.name);
+  check_ik_config(loaded, model, legs, diags);
+  if (!diags.empty()) throw InputError(std::move(diags));
+  (void)plan_gait(loaded, model);  // the workspace check: InputError before a run folder exists
+}
+
+bool run_gait(TaskContext& ctx) {
+  const auto& s = ctx.loaded.scenario;
+  const auto& model = ctx.model;
+  ctx.progress.update("checking foot paths", 0, 1);
+  const GaitPlan plan = plan_gait(ctx.loaded, model);
+  ctx.progress.finish();
+  // Warnings go to the report (and stderr), they do not stop the run.
+  for (const auto& w : plan.report.warnings) fmt::print(stderr, "warning: {} (inside the workspace margin)\n", w.str());
+
+  record::SignalRegistry registry;
+  record::attach_signal_files(registry, ctx.run.dir(),
+                              {.csv = s.output.signals == dsl::SignalFormat::Csv, .hdf5 = s.output.signals == dsl::SignalFormat::Hdf5});
+  GaitSimOptions opt;
+  opt.registry = &registry;
+  opt.stop = &ctx.stop;
+  const GaitSimResult r = simulate_gait(ctx.loaded, model, plan, opt);
+  registry.close();
+  write_events_csv(ctx.run.file("gait_events.csv"), model, r.events);
+
+  const auto gm = gait::gait_metrics(r.events, static_cast<int>(model.legs.size()), s.gait.settle_threshold, r.end_time);
+  const bool tripod = s.gait.generator == dsl::GaitGenerator::Tripod;
+  std::vector<record::Metric> metrics;
+  for (std::size_t l = 0; l < model.legs.size(); ++l) {
+    const auto& n = model.legs[l].name;
+    const auto& lm = gm.legs[l];
+    metrics.push_back({n + " period", lm.period, "s", tripod ? "1.2 (fig. 33)" : ""});
+    metrics.push_back({n + " duty factor", lm.duty_factor, "", tripod ? "0.5 (fig. 33)" : ""});
+    metrics.push_back({n + " stance length", lm.stance_length / kIn, "in", ""});
+    metrics.push_back({n + " steps per RF cycle", lm.steps_per_cycle, "", ""});
+    metrics.push_back({n + " phase lag behind RF", lm.phase_lag, "cycles", fmt::format("{} (tripod)", gait::tripod_phase(static_cast<int>(l)))});
+    metrics.push_back({n + " PEP clamps", static_cast<double>(r.clamps[l]), "", ""});
+    metrics.push_back({n + " ticks held at the workspace edge", static_cast<double>(r.held[l]), "", ""});
+  }
+  metrics.push_back({"tripod settled", gm.settled ? 1.0 : 0.0, "", ""});
+  metrics.push_back({"tripod settle time", gm.settled ? gm.settle_time : std::nan(""), "s", ""});
+  metrics.push_back({"tripod settle cycle", gm.settled ? static_cast<double>(gm.settle_cycle) : std::nan(""), "RF cycles", ""});
+  metrics.push_back({"RF cycles", static_cast<double>(gm.rf_cycles), "", ""});
+  metrics.push_back({"path warnings (points inside the workspace margin)", static_cast<double>(plan.report.warnings.size()), "", ""});
+  metrics.push_back({"IK answers off target by > 0.05 in", static_cast<double>(r.ik_off_target), "", ""});
+  ctx.run.write_metrics(metrics);
+
+  const auto formats = figure_formats(s.output);
+  plot::save_figure(footfall(model, r), ctx.run.figures_dir() / "footfall", formats);
+  plot::save_figure(foot_paths(model, r), ctx.run.figures_dir() / "foot_paths", formats);
+  plot::save_figure(pep_traces(model, r), ctx.run.figures_dir() / "pep_targets", formats);
+
+  record::Report rep;
+  rep.title = fmt::format("Gait: {} ({})", s.name, tripod ? "pre-planned tripod" : "Cruse network");
+  std::string summary = r.run.summary() + ".";
+  if (!plan.report.warnings.empty()) {
+    summary += " Path points inside the workspace margin:";
+    for (const auto& w : plan.report.warnings) summary += "\n- " + w.str();
+    summary += "\n";
+  }
+  rep.summary = summary;
+  rep.metrics = metrics;
+  rep.figures = {"figures/footfall.png", "figures/foot_paths.png", "figures/pep_targets.png"};
+  ctx.run.write_report(rep);
+  return r.run.status != sim::RunStatus::Interrupted;
+}
+
+}  // namespace blaberus::tasks
