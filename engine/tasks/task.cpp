@@ -17,6 +17,7 @@ RomRequest requested_rom(const dsl::Scenario& s) {
     case dsl::TaskKind::ActuatorTestRig:
     case dsl::TaskKind::MuscleForceMap:
     case dsl::TaskKind::JointStep: return {};
+    case dsl::TaskKind::Gait: return {s.gait.rom, "gait.rom"};
   }
   return {};
 }
@@ -30,6 +31,7 @@ void validate_task(const dsl::LoadedScenario& loaded, const model::Model& model)
     case dsl::TaskKind::ActuatorTestRig: validate_actuator_rig(loaded); return;
     case dsl::TaskKind::MuscleForceMap: validate_force_map(loaded); return;
     case dsl::TaskKind::JointStep: validate_joint_step(loaded, model); return;
+    case dsl::TaskKind::Gait: validate_gait(loaded, model); return;
   }
 }
 
@@ -49,6 +51,7 @@ bool run_task(TaskContext& ctx) {
     case dsl::TaskKind::ActuatorTestRig: return run_actuator_rig(ctx);
     case dsl::TaskKind::MuscleForceMap: return run_force_map(ctx);
     case dsl::TaskKind::JointStep: return run_joint_step(ctx);
+    case dsl::TaskKind::Gait: return run_gait(ctx);
   }
   return true;
 }
