@@ -114,6 +114,10 @@ class Solver {
   // Equation 18: F = (J J^T)^-1 J K (q - q_mid).
   Vector3d equilibrium_force(const JointVector& q) {
     derive(q, false);
+    return force_from_current_derivatives(q);
+  }
+  // The same with d_ already derived at q.
+  Vector3d force_from_current_derivatives(const JointVector& q) const {
     const Eigen::Matrix3d jjt = d_.J * d_.J.transpose();
     return jjt.ldlt().solve(d_.J * (k_.cwiseProduct(q - mid_)));
   }
@@ -236,16 +240,16 @@ class Solver {
       if (on_target) q = q2;
       else r.status = (foot(q) - target).norm() < opts_.tolerance ? IkStatus::Singular : IkStatus::Unreachable;
     }
+    derive(q, false);  // once, for the rank test, the foot and the force
     if (on_target) {
-      derive(q, false);
       const Eigen::JacobiSVD<LegJacobian> svd(d_.J);
       const auto& sv = svd.singularValues();
       r.status = sv(sv.size() - 1) < opts_.singular_ratio * sv(0) ? IkStatus::Singular : IkStatus::Ok;
     }
     r.q = q;
-    r.foot = foot(q);
+    r.foot = d_.p;
     r.error = (r.foot - target).norm();
-    r.force = equilibrium_force(q);
+    r.force = force_from_current_derivatives(q);
     const auto [worst, excess] = rom_violation(leg_, {q.data(), static_cast<std::size_t>(n_)});
     r.worst_joint = worst;
     r.rom_excess = excess;

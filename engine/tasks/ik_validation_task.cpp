@@ -154,12 +154,11 @@ void validate_ik_validation(const dsl::LoadedScenario& loaded, const model::Mode
     if (model.find_leg(l)) legs.push_back(l);
   for (const auto m : v.methods)
     if (m == dsl::IkMethod::Nn && loaded.scenario.ik.method != dsl::IkMethod::Nn) {
-      // The networks are named in ik.weights whichever ik.method the scenario uses elsewhere.
+      // The networks are named in ik.weights whichever ik.method the scenario uses elsewhere
+      // (with ik.method nn, check_ik_config below checks them).
       for (const auto& l : legs) {
         try {
-          auto copy = loaded;
-          copy.scenario.ik.method = dsl::IkMethod::Nn;
-          make_leg_solver(copy, model, model.leg(l), dsl::IkMethod::Nn);
+          make_leg_solver(loaded, model, model.leg(l), dsl::IkMethod::Nn);
         } catch (const InputError& e) {
           diags.insert(diags.end(), e.diagnostics().begin(), e.diagnostics().end());
         }
