@@ -29,6 +29,8 @@ using Area = Q<dims::Area>;
 using Volume = Q<dims::Volume>;
 using Temperature = Q<dims::Temperature>;
 using SonicConductance = Q<dims::SonicConductance>;
+using Stiffness = Q<Dim{0, 1, -2, 0}>;  // N/m: a linear spring
+using Damping = Q<Dim{0, 1, -1, 0}>;    // N*s/m: a linear damper
 
 constexpr Length inches(double v) { return {v * 0.0254}; }
 constexpr Angle degrees(double v) { return {v * std::numbers::pi / 180.0}; }
