@@ -10,6 +10,7 @@
 #include "plot/figure.h"
 #include "record/signal_files.h"
 #include "tasks/figure_formats.h"
+#include "tasks/footfall_figure.h"
 #include "tasks/gait_sim.h"
 #include "tasks/ik_support.h"
 
@@ -27,41 +28,25 @@ void write_events_csv(const std::filesystem::path& path, const model::Model& mod
   out.commit();
 }
 
-// Swing as thick bars, one row per leg (RF at the top), like the seed's footfall figures.
-plot::Figure footfall(const model::Model& model, const GaitSimResult& r) {
-  plot::Figure f;
-  f.title = "Footfall pattern: bars are swing (rows from the top: RF RM RR LF LM LR)";
-  f.xlabel = "t [s]";
-  f.ylabel = "leg row (6 = RF ... 1 = LR)";
-  f.ylim = std::pair{0.3, 6.7};
-  f.height_px = 500;
-  const int n = static_cast<int>(model.legs.size());
-  for (int l = 0; l < n; ++l) {
-    plot::Series s;
-    s.label = model.legs[static_cast<std::size_t>(l)].name;
-    s.width = 8;
-    s.colour = l;
-    const double row = n - l;
+// Swing phases of each leg from its lift-off and touch-down events; a touch-down first means
+// the leg started in swing at t = 0.
+std::vector<TimeSpans> swing_spans(const model::Model& model, const GaitSimResult& r) {
+  std::vector<TimeSpans> swing(model.legs.size());
+  for (std::size_t l = 0; l < model.legs.size(); ++l) {
     std::optional<double> up;
     bool initial_swing = true;
     for (const auto& e : r.events) {
-      if (e.leg != l) continue;
+      if (e.leg != static_cast<int>(l)) continue;
       if (e.liftoff) up = e.t;
       else {
-        const double from = up ? *up : (initial_swing ? 0.0 : e.t);
-        s.x.insert(s.x.end(), {from, e.t, std::nan("")});
-        s.y.insert(s.y.end(), {row, row, std::nan("")});
+        swing[l].emplace_back(up ? *up : (initial_swing ? 0.0 : e.t), e.t);
         up.reset();
       }
       initial_swing = false;
     }
-    if (up) {
-      s.x.insert(s.x.end(), {*up, r.end_time});
-      s.y.insert(s.y.end(), {row, row});
-    }
-    f.series.push_back(std::move(s));
+    if (up) swing[l].emplace_back(*up, r.end_time);
   }
-  return f;
+  return swing;
 }
 
 plot::MultiFigure foot_paths(const model::Model& model, const GaitSimResult& r) {
@@ -180,7 +165,9 @@ bool run_gait(TaskContext& ctx) {
   ctx.run.write_metrics(metrics);
 
   const auto formats = figure_formats(s.output);
-  plot::save_figure(footfall(model, r), ctx.run.figures_dir() / "footfall", formats);
+  std::vector<std::string> legs;
+  for (const auto& l : model.legs) legs.push_back(l.name);
+  plot::save_figure(footfall_figure(legs, swing_spans(model, r)), ctx.run.figures_dir() / "footfall", formats);
   plot::save_figure(foot_paths(model, r), ctx.run.figures_dir() / "foot_paths", formats);
   plot::save_figure(pep_traces(model, r), ctx.run.figures_dir() / "pep_targets", formats);
 

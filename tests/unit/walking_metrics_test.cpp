@@ -1,0 +1,316 @@
+// Walking metrics on synthetic traces whose answers are known in closed form: a body at exactly
+// 7.32 in/s bouncing sinusoidally, joint errors of a known offset and sine, a fall at a known
+// time, NaN and short traces; and the chapter 7 figures written as real PNGs.
+#include <gtest/gtest.h>
+#include <png.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <numbers>
+
+#include "common/errors.h"
+#include "tasks/walking_metrics.h"
+#include "test_support.h"
+
+namespace blaberus::tasks {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kIn = 0.0254;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kPi = std::numbers::pi;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+constexpr double kSpeed = 7.32 * kIn;  // [m/s]
+constexpr double kPeriod = 1.2;        // [s]
+constexpr double kBounceAmp = 0.006;   // [m] so peak-to-peak 0.012 m
+constexpr double kStand = 0.2, kBodyHeight = 0.1;
+constexpr double kOffset = 0.01;   // [rad] joint 0 error
+constexpr double kSineErr = 0.02;  // [rad] joint 1 error amplitude
+
+// Robot V's legs and joints; 100 Hz samples from 0 to `duration`; the body walks at exactly
+// 7.32 in/s with a sinusoidal bounce of period kPeriod whose peaks fall on samples.
+WalkingTrace synthetic(double duration, double settle = 0.5) {
+  WalkingTrace tr;
+  tr.leg_names = {"RF", "RM", "RR", "LF", "LM", "LR"};
+  const std::vector<std::vector<std::string>> joints = {{"gamma", "beta", "alpha", "cf", "ft"}, {"beta", "alpha", "cf", "ft"}, {"beta", "cf", "ft"}};
+  for (int l = 0; l < 6; ++l)
+    for (const auto& j : joints[static_cast<std::size_t>(l % 3)]) {
+      tr.joint_names.push_back(tr.leg_names[static_cast<std::size_t>(l)] + "." + j);
+      tr.joint_leg.push_back(l);
+    }
+  const int n = static_cast<int>(std::lround(duration * 100)) + 1;
+  const std::size_t nj = tr.joint_names.size();
+  tr.q_des.assign(nj, {});
+  tr.q.assign(nj, {});
+  tr.foot_des.assign(6, {});
+  tr.foot.assign(6, {});
+  tr.stance.assign(6, {});
+  tr.foot_contact.assign(6, {});
+  for (int i = 0; i < n; ++i) {
+    const double t = i / 100.0, w = 2 * kPi * t / kPeriod;
+    tr.t.push_back(t);
+    for (std::size_t j = 0; j < nj; ++j) {
+      const double des = 0.5 * std::sin(w + static_cast<double>(j));
+      tr.q_des[j].push_back(des);
+      tr.q[j].push_back(des + (j == 0 ? kOffset : j == 1 ? kSineErr * std::sin(w) : 0.0));
+    }
+    for (std::size_t l = 0; l < 6; ++l) {
+      const bool in_stance = std::fmod(t / kPeriod + (l % 2 ? 0.5 : 0.0), 1.0) < 0.5;
+      const Eigen::Vector3d des(0.1 + 0.05 * std::cos(w), -0.25, -0.2 + (in_stance ? 0.0 : 0.03 * std::sin(w)));
+      tr.foot_des[l].push_back(des);
+      tr.foot[l].push_back(des + (l == 0 ? Eigen::Vector3d(0.001, -0.002, 0) : Eigen::Vector3d(0, 0, 0.003 * std::sin(w))));
+      tr.stance[l].push_back(in_stance ? 1 : 0);
+      tr.foot_contact[l].push_back(in_stance && std::fmod(t / kPeriod, 0.5) > 0.05 ? 1 : 0);
+    }
+    tr.body_pos.emplace_back(kSpeed * t, 0.01 * std::sin(w), kStand + kBounceAmp * std::sin(w));
+    tr.body_rpy.emplace_back(0.02 * std::sin(w), 0.01 * std::cos(w), 0.001 * t);
+  }
+  tr.standing_height = kStand;
+  tr.body_height = kBodyHeight;
+  tr.cycle_period = kPeriod;
+  tr.settle = settle;
+  tr.air_used_std_litres = 3.0;
+  tr.sim_seconds = duration;
+  tr.cpu_seconds = duration / 2;
+  return tr;
+}
+
+TEST(WalkingMetrics, SpeedAndBounceOfAKnownBody) {
+  const auto m = walking_metrics(synthetic(0.5 + 4 * kPeriod));
+  EXPECT_EQ(m["window"]["cycles"], 4);
+  EXPECT_NEAR(m["forward_velocity"]["in_per_s"].get<double>(), 7.32, 1e-9);
+  EXPECT_NEAR(m["forward_velocity"]["m_per_s"].get<double>(), kSpeed, 1e-9);
+  const auto& b = m["body_motion"];
+  EXPECT_NEAR(b["peak_to_peak_m"].get<double>(), 2 * kBounceAmp, 1e-9);
+  EXPECT_NEAR(b["peak_to_peak_in"].get<double>(), 2 * kBounceAmp / kIn, 1e-9);
+  EXPECT_NEAR(b["fraction_of_body_height"].get<double>(), 0.12, 1e-9);
+  EXPECT_NEAR(b["fraction_of_standing_height"].get<double>(), 0.06, 1e-9);
+  ASSERT_EQ(b["per_cycle_in"].size(), 4u);
+  EXPECT_NEAR(b["roll_mean_cycle_range_deg"].get<double>(), 0.04 * kDeg, 1e-9);
+  EXPECT_NEAR(b["pitch_mean_cycle_range_deg"].get<double>(), 0.02 * kDeg, 1e-9);
+  EXPECT_NEAR(b["yaw_range_deg"].get<double>(), 0.001 * 4 * kPeriod * kDeg, 1e-9);
+  EXPECT_NEAR(m["air"]["std_litres_per_s"].get<double>(), 3.0 / (0.5 + 4 * kPeriod), 1e-12);
+  EXPECT_NEAR(m["real_time"]["factor"].get<double>(), 2.0, 1e-12);
+}
+
+TEST(WalkingMetrics, WindowHoldsOnlyWholeCycles) {
+  // 3.5 cycles after settle; in the last half cycle the body lurches 1 m forward and drops 5 cm.
+  auto tr = synthetic(0.5 + 3.5 * kPeriod);
+  const double end = 0.5 + 3 * kPeriod;
+  for (std::size_t i = 0; i < tr.t.size(); ++i)
+    if (tr.t[i] > end + 0.005) tr.body_pos[i] += Eigen::Vector3d(1.0, 0, -0.05);
+  const auto m = walking_metrics(tr);
+  EXPECT_EQ(m["window"]["cycles"], 3);
+  EXPECT_NEAR(m["window"]["start_s"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(m["window"]["end_s"].get<double>(), end, 1e-9);
+  EXPECT_EQ(m["forward_velocity"]["cycles"], 3);
+  EXPECT_NEAR(m["forward_velocity"]["in_per_s"].get<double>(), 7.32, 1e-9);
+  EXPECT_NEAR(m["body_motion"]["fraction_of_body_height"].get<double>(), 0.12, 1e-9);
+  EXPECT_EQ(m["body_motion"]["per_cycle_in"].size(), 3u);
+}
+
+TEST(WalkingMetrics, FewerThanOneCycleGivesNullWithAReason) {
+  const auto m = walking_metrics(synthetic(0.5 + 0.8 * kPeriod));
+  EXPECT_TRUE(m["forward_velocity"]["in_per_s"].is_null());
+  EXPECT_NE(m["forward_velocity"]["reason"].get<std::string>().find("fewer than one gait cycle"), std::string::npos);
+  EXPECT_TRUE(m["body_motion"]["fraction_of_body_height"].is_null());
+  EXPECT_TRUE(m["window"]["cycles"].is_null());
+  // Joint errors still use the samples after settle.
+  EXPECT_NEAR(m["joints"]["RF.gamma"]["mean_abs_deg"].get<double>(), kOffset * kDeg, 1e-9);
+}
+
+TEST(WalkingMetrics, NoCyclePeriodUsesTheWholeWindow) {
+  auto tr = synthetic(3.0);
+  tr.cycle_period = 0;
+  const auto m = walking_metrics(tr);
+  EXPECT_TRUE(m["window"]["cycles"].is_null());
+  EXPECT_NEAR(m["window"]["end_s"].get<double>(), 3.0, 1e-12);
+  EXPECT_NEAR(m["forward_velocity"]["in_per_s"].get<double>(), 7.32, 1e-9);
+  EXPECT_NEAR(m["body_motion"]["peak_to_peak_m"].get<double>(), 2 * kBounceAmp, 1e-9);
+}
+
+TEST(WalkingMetrics, JointErrorsOfAKnownOffsetAndSine) {
+  const auto m = walking_metrics(synthetic(0.5 + 3 * kPeriod));
+  const auto& off = m["joints"]["RF.gamma"];
+  EXPECT_EQ(off["leg"], "RF");
+  EXPECT_NEAR(off["mean_abs_deg"].get<double>(), kOffset * kDeg, 1e-9);
+  EXPECT_NEAR(off["max_abs_deg"].get<double>(), kOffset * kDeg, 1e-9);
+  EXPECT_NEAR(off["mean_deg"].get<double>(), kOffset * kDeg, 1e-9);
+  EXPECT_EQ(off["samples"], 361);  // 3 cycles of 120 samples, both ends included
+  const auto& sine = m["joints"]["RF.beta"];
+  // Mean of |A sin| over whole cycles is 2A/pi; 120 samples a cycle (and the repeated end
+  // sample) put the sampled mean within 0.2 % of that.
+  EXPECT_NEAR(sine["mean_abs_deg"].get<double>(), 2 * kSineErr / kPi * kDeg, 2e-3 * kSineErr * kDeg);
+  EXPECT_NEAR(sine["max_abs_deg"].get<double>(), kSineErr * kDeg, 1e-9);
+  // The samples of whole cycles sum to zero; only the repeated end sample (t = 0.5 s) is left.
+  EXPECT_NEAR(sine["mean_deg"].get<double>(), kSineErr * std::sin(2 * kPi * 0.5 / kPeriod) * kDeg / 361, 1e-9);
+  EXPECT_NEAR(m["joints"]["LR.ft"]["max_abs_deg"].get<double>(), 0.0, 1e-12);
+  EXPECT_EQ(m["joints"].size(), 24u);
+}
+
+TEST(WalkingMetrics, FootErrorsInInchesAndMetres) {
+  const auto m = walking_metrics(synthetic(0.5 + 3 * kPeriod));
+  const auto& rf = m["feet"]["RF"];
+  EXPECT_NEAR(rf["mean_norm_m"].get<double>(), std::sqrt(5.0) * 1e-3, 1e-12);
+  EXPECT_NEAR(rf["mean_norm_in"].get<double>(), std::sqrt(5.0) * 1e-3 / kIn, 1e-9);
+  EXPECT_NEAR(rf["x"]["mean_abs_in"].get<double>(), 0.001 / kIn, 1e-9);
+  EXPECT_NEAR(rf["y"]["min_in"].get<double>(), -0.002 / kIn, 1e-9);
+  EXPECT_NEAR(rf["x"]["range_m"].get<double>(), 0.0, 1e-12);
+  const auto& rm = m["feet"]["RM"];
+  EXPECT_NEAR(rm["z"]["range_m"].get<double>(), 0.006, 1e-9);
+  EXPECT_NEAR(rm["z"]["range_in"].get<double>(), 0.006 / kIn, 1e-9);
+  EXPECT_NEAR(rm["max_norm_m"].get<double>(), 0.003, 1e-9);
+}
+
+TEST(WalkingMetrics, AFallingBodyIsFlaggedWhenItDropsBelowSixtyPercent) {
+  auto tr = synthetic(4.0);
+  // Drops at 0.1 m/s from t = 2.005 s: below 0.6 * 0.2 m = 0.12 m after t = 2.805 s.
+  for (std::size_t i = 0; i < tr.t.size(); ++i)
+    tr.body_pos[i].z() = tr.t[i] > 2.005 ? kStand - 0.1 * (tr.t[i] - 2.005) : kStand;
+  const auto m = walking_metrics(tr);
+  EXPECT_TRUE(m["stability"]["fell"].get<bool>());
+  EXPECT_DOUBLE_EQ(m["stability"]["fell_at_s"].get<double>(), tr.t[281]);
+  EXPECT_NE(m["stability"]["fell_reason"].get<std::string>().find("standing height"), std::string::npos);
+  EXPECT_NEAR(m["stability"]["min_body_height_m"].get<double>(), kStand - 0.1 * (4.0 - 2.005), 1e-12);
+}
+
+TEST(WalkingMetrics, ATiltedBodyIsFlaggedAndAStandingOneIsNot) {
+  auto tr = synthetic(4.0);
+  EXPECT_FALSE(walking_metrics(tr)["stability"]["fell"].get<bool>());
+  EXPECT_TRUE(walking_metrics(tr)["stability"]["fell_at_s"].is_null());
+  // Pitch ramps at 20 deg/s from t = 1 s: past 30 deg after t = 2.5 s (samples 2.5 and 2.51 straddle it).
+  for (std::size_t i = 0; i < tr.t.size(); ++i) tr.body_rpy[i].y() = std::max(0.0, tr.t[i] - 1.0025) * 20 / kDeg;
+  const auto m = walking_metrics(tr);
+  EXPECT_TRUE(m["stability"]["fell"].get<bool>());
+  EXPECT_DOUBLE_EQ(m["stability"]["fell_at_s"].get<double>(), tr.t[251]);
+  EXPECT_NEAR(m["stability"]["max_abs_pitch_deg"].get<double>(), (4.0 - 1.0025) * 20, 1e-9);
+}
+
+TEST(WalkingMetrics, NanSamplesAreSkippedAndCounted) {
+  auto tr = synthetic(0.5 + 3 * kPeriod);
+  tr.q[0][100] = kNaN;
+  tr.q_des[0][200] = kNaN;
+  for (std::size_t i = 0; i < tr.t.size(); ++i) tr.q[2][i] = kNaN;
+  tr.body_pos[155].z() = kNaN;  // not on a peak (those are at 0.3 + 0.6 k s)
+  tr.foot[0][120] = Eigen::Vector3d::Constant(kNaN);
+  const auto m = walking_metrics(tr);
+  EXPECT_EQ(m["joints"]["RF.gamma"]["nan_samples"], 2);
+  EXPECT_NEAR(m["joints"]["RF.gamma"]["mean_abs_deg"].get<double>(), kOffset * kDeg, 1e-9);
+  EXPECT_TRUE(m["joints"]["RF.alpha"]["mean_abs_deg"].is_null());
+  EXPECT_TRUE(m["joints"]["RF.alpha"].contains("reason"));
+  EXPECT_EQ(m["feet"]["RF"]["nan_samples"], 1);
+  EXPECT_NEAR(m["body_motion"]["fraction_of_body_height"].get<double>(), 0.12, 1e-9);
+  EXPECT_NEAR(m["forward_velocity"]["in_per_s"].get<double>(), 7.32, 1e-9);
+  // NaN where the window ends: no speed rather than a wrong one.
+  tr.body_pos.back().x() = kNaN;
+  const auto e = walking_metrics(tr);
+  EXPECT_TRUE(e["forward_velocity"]["in_per_s"].is_null());
+  EXPECT_TRUE(e["forward_velocity"].contains("reason"));
+}
+
+TEST(WalkingMetrics, EmptyAndMismatchedTracesGiveReasonsNotCrashes) {
+  const auto m = walking_metrics(WalkingTrace{});
+  EXPECT_EQ(m["samples"], 0);
+  EXPECT_TRUE(m["forward_velocity"]["in_per_s"].is_null());
+  EXPECT_TRUE(m["stability"]["fell"].is_null());
+  EXPECT_TRUE(m["real_time"]["factor"].is_null());
+  EXPECT_TRUE(m["window"].contains("reason"));
+  auto tr = synthetic(2.0);
+  tr.q[3].pop_back();
+  tr.body_rpy.clear();
+  tr.settle = 10.0;
+  const auto s = walking_metrics(tr);
+  EXPECT_NE(s["window"]["reason"].get<std::string>().find("no samples after the settle time"), std::string::npos);
+  EXPECT_TRUE(s["joints"]["RF.cf"]["mean_abs_deg"].is_null());
+  EXPECT_FALSE(s["stability"]["fell"].get<bool>());  // the fall check covers the whole run
+  EXPECT_TRUE(s["stability"].contains("tilt_check"));
+  tr.settle = 0.5;
+  EXPECT_NE(walking_metrics(tr)["joints"]["RF.cf"]["reason"].get<std::string>().find("samples"), std::string::npos);
+}
+
+TEST(WalkingMetrics, ContactsAreCountedPerPart) {
+  auto tr = synthetic(2.0);
+  tr.contacts = {{0.7, 1, "tibia", true}, {0.8, 1, "tibia", false}, {1.1, 4, "femur", true}, {1.5, -1, "body", true}, {1.6, 1, "tibia", true}};
+  const auto m = walking_metrics(tr);
+  EXPECT_EQ(m["contacts"]["counts"]["tibia"], 2);
+  EXPECT_EQ(m["contacts"]["counts"]["femur"], 1);
+  EXPECT_EQ(m["contacts"]["counts"]["body"], 1);
+  EXPECT_EQ(m["contacts"]["counts"]["coxa_I"], 0);
+  EXPECT_EQ(m["contacts"]["total"], 4);
+  ASSERT_EQ(m["contacts"]["events"].size(), 5u);
+  EXPECT_EQ(m["contacts"]["events"][2]["leg"], "LM");
+  EXPECT_EQ(m["contacts"]["events"][3]["leg"], "body");
+  EXPECT_EQ(m["contacts"]["events"][1]["start"], false);
+}
+
+TEST(WalkingMetrics, ReportRowsCarryTheSeedValues) {
+  const auto rows = walking_report_metrics(walking_metrics(synthetic(0.5 + 3 * kPeriod)));
+  const auto j = record::metrics_json(rows);  // throws on duplicate names
+  EXPECT_NEAR(j["forward velocity"]["value"].get<double>(), 7.32, 1e-9);
+  EXPECT_EQ(j["forward velocity"]["unit"], "in/s");
+  EXPECT_TRUE(j["forward velocity"].contains("seed"));
+  EXPECT_NEAR(j["body bounce / body height"]["value"].get<double>(), 12.0, 1e-7);
+  EXPECT_EQ(j["fell"]["value"], 0.0);
+  EXPECT_TRUE(j["fell at"]["value"].is_null());
+  EXPECT_NEAR(j["RF.gamma mean |error|"]["value"].get<double>(), kOffset * kDeg, 1e-9);
+  // An empty trace still gives rows, with nulls.
+  EXPECT_TRUE(record::metrics_json(walking_report_metrics(walking_metrics(WalkingTrace{})))["forward velocity"]["value"].is_null());
+}
+
+// Width and height of a PNG that libpng decodes completely, and whether it has any pixel near `rgb`.
+struct PngInfo {
+  int w = 0, h = 0;
+  bool has_colour = false;
+};
+PngInfo read_png(const fs::path& p, std::array<int, 3> rgb) {
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  PngInfo out;
+  if (!png_image_begin_read_from_file(&img, p.c_str())) return out;
+  img.format = PNG_FORMAT_RGB;
+  std::vector<std::uint8_t> px(PNG_IMAGE_SIZE(img));
+  if (!png_image_finish_read(&img, nullptr, px.data(), 0, nullptr)) return out;
+  out.w = static_cast<int>(img.width);
+  out.h = static_cast<int>(img.height);
+  for (std::size_t i = 0; i + 2 < px.size() && !out.has_colour; i += 3)
+    out.has_colour = std::abs(px[i] - rgb[0]) < 8 && std::abs(px[i + 1] - rgb[1]) < 8 && std::abs(px[i + 2] - rgb[2]) < 8;
+  return out;
+}
+
+TEST(WalkingFigures, WritesTheFourFiguresAsPngs) {
+  const auto dir = test::fresh_temp_dir("walking-figures");
+  write_walking_figures(synthetic(3.0), dir, plot::Formats{}, "RF");
+  const std::array<int, 3> blue = {0, 114, 178}, vermillion = {213, 94, 0};
+  for (const char* stem : {"joint_angles_RF", "foot_paths", "body_bounce", "footfall"}) {
+    const auto p = dir / (std::string(stem) + ".png");
+    ASSERT_TRUE(fs::exists(p)) << p;
+    EXPECT_GT(fs::file_size(p), 1000u) << p;
+    const auto info = read_png(p, blue);
+    EXPECT_GT(info.w, 0) << p;
+    EXPECT_TRUE(info.has_colour) << p << " has no blue series";
+  }
+  EXPECT_TRUE(read_png(dir / "joint_angles_RF.png", vermillion).has_colour);  // the desired angles
+  const auto footfall = read_png(dir / "footfall.png", blue);
+  EXPECT_EQ(footfall.w, 1000);
+  EXPECT_EQ(footfall.h, 500);
+  if (!HasFailure()) fs::remove_all(dir);  // kept for a look when something failed
+}
+
+TEST(WalkingFigures, AirWalkingWithoutContactsAndAnotherLeg) {
+  const auto dir = test::fresh_temp_dir("walking-figures-air");
+  auto tr = synthetic(2.0);
+  tr.foot_contact.clear();
+  tr.body_rpy.clear();
+  write_walking_figures(tr, dir, plot::Formats{}, "LR");
+  for (const char* stem : {"joint_angles_LR", "foot_paths", "body_bounce", "footfall"})
+    EXPECT_GT(fs::file_size(dir / (std::string(stem) + ".png")), 1000u) << stem;
+  EXPECT_FALSE(fs::exists(dir / "joint_angles_RF.png"));
+  EXPECT_THROW(write_walking_figures(tr, dir, plot::Formats{}, "XX"), InputError);
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace blaberus::tasks
