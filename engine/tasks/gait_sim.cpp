@@ -4,12 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <random>
 
-#include "gait/cruse.h"
-#include "gait/tripod.h"
-#include "kinematics/forward.h"
+#include "control/walking_controller.h"
 #include "sim/kinematic_plant.h"
 #include "tasks/ik_support.h"
 
@@ -64,37 +61,27 @@ GaitSimResult simulate_gait(const dsl::LoadedScenario& loaded, const model::Mode
   const auto& s = loaded.scenario;
   const auto& g = s.gait;
   const auto clock = sim::Clock::from_hz(g.control_rate.si);
-  const double dt = clock.tick_seconds();
   const int nlegs = static_cast<int>(model.legs.size());
 
-  std::unique_ptr<gait::Gait> gen;
-  gait::CruseGait* cruse = nullptr;
-  if (g.generator == dsl::GaitGenerator::Tripod) {
-    gen = std::make_unique<gait::TripodGait>(plan.paths, g.tripod.period.si, g.tripod.stance_fraction);
-  } else {
-    auto o = gait::cruse_options(g, dt);
-    o.pep_ranges = plan.pep_ranges;
-    o.initial_phases = initial_phases(s);
-    auto c = std::make_unique<gait::CruseGait>(plan.paths, o);
-    cruse = c.get();
-    gen = std::move(c);
-  }
+  control::WalkingControllerSetup setup;
+  setup.model = &model;
+  setup.paths = plan.paths;
+  setup.pep_ranges = plan.pep_ranges;
+  setup.gait = &g;
+  if (g.generator == dsl::GaitGenerator::Cruse) setup.initial_phases = initial_phases(s);
+  for (const auto& leg : model.legs) setup.solvers.push_back(make_leg_solver(loaded, model, leg, s.ik.method));
+  setup.control_dt = clock.tick_seconds();  // the control period is one base tick
 
-  std::vector<ik::LegSolver> solvers;
-  for (const auto& leg : model.legs) solvers.push_back(make_leg_solver(loaded, model, leg, s.ik.method));
-
-  // Start the plant in the pose of the first targets, so the run has no start-up transient.
-  std::vector<double> q0(static_cast<std::size_t>(model.joint_count()));
-  for (int l = 0; l < nlegs; ++l) {
-    const auto q = solvers[static_cast<std::size_t>(l)].solve(gen->legs()[static_cast<std::size_t>(l)].target);
-    for (int j = 0; j < model.legs[static_cast<std::size_t>(l)].dof(); ++j)
-      q0[static_cast<std::size_t>(model.legs[static_cast<std::size_t>(l)].first_joint + j)] = q(j);
-  }
+  // The controller solves its first pose when it is made, and the plant starts in that pose so
+  // the run has no start-up transient. The kinematic plant accepts position targets whatever its
+  // options, so a default one answers the controller's interface question.
+  const sim::PlantLayout layout = sim::layout_of(model);
+  control::WalkingController ctl(std::move(setup), sim::KinematicPlant(layout, clock));
   sim::KinematicPlantOptions po;
   po.lag = g.plant.lag.si;
   po.delay = clock.ticks("gait.plant.delay", g.plant.delay.si);
-  po.initial = q0;
-  sim::KinematicPlant plant(sim::layout_of(model), clock, po);
+  po.initial.assign(ctl.joint_targets().begin(), ctl.joint_targets().end());
+  sim::KinematicPlant plant(layout, clock, po);
   const sim::Rate control = clock.rate_from_ticks("control period", 1);
   const sim::Rate log = clock.rate_from_hz("log period", g.log_rate.si);
   const std::int64_t decimation = log.period();
@@ -127,61 +114,36 @@ GaitSimResult simulate_gait(const dsl::LoadedScenario& loaded, const model::Mode
     reg->freeze();
   }
 
-  auto timeline = g.timeline;
-  std::stable_sort(timeline.begin(), timeline.end(), [](const auto& a, const auto& b) { return a.at.si < b.at.si; });
-  std::size_t next_event = 0;
-  std::vector<double> measured(static_cast<std::size_t>(nlegs));
-  std::vector<Eigen::Vector3d> feet(static_cast<std::size_t>(nlegs));
-  std::vector<double> q;
   std::int64_t step = 0;
-
   sim::RunLoop loop(plant, control);
   sim::RunOptions ro;
   ro.duration = clock.ticks("gait.duration", g.duration.si);
   ro.stop = options.stop;
   out.run = loop.run(ro, [&](const sim::Sensors& sensors, sim::Commands& cmd) {
+    ctl(sensors, cmd);
     const double t = sensors.time.seconds;
-    for (int l = 0; l < nlegs; ++l) {
-      const auto& leg = model.legs[static_cast<std::size_t>(l)];
-      q.resize(static_cast<std::size_t>(leg.dof()));
-      for (int j = 0; j < leg.dof(); ++j) q[static_cast<std::size_t>(j)] = sensors.joint(leg.first_joint + j).angle.value_or(0.0);
-      feet[static_cast<std::size_t>(l)] = kinematics::foot_position(leg, q);
-      measured[static_cast<std::size_t>(l)] = feet[static_cast<std::size_t>(l)].x();
-    }
-    while (next_event < timeline.size() && timeline[next_event].at.si <= t + 0.5 * dt) {
-      if (cruse && timeline[next_event].speed) cruse->command_speed(timeline[next_event].speed->si);
-      ++next_event;
-    }
-    if (step > 0) gen->step(t, dt, measured);
-    for (int l = 0; l < nlegs; ++l) {
-      const auto& leg = model.legs[static_cast<std::size_t>(l)];
-      auto& solver = solvers[static_cast<std::size_t>(l)];
-      const Eigen::Vector3d& target = gen->legs()[static_cast<std::size_t>(l)].target;
-      const ik::JointVector qs = solver.solve(target);
-      if ((kinematics::foot_position(leg, ik::as_span(qs)) - target).norm() > 0.05 * 0.0254) ++out.ik_off_target;
-      for (int j = 0; j < leg.dof(); ++j) cmd.set_position(leg.first_joint + j, qs(j));
-    }
     if (step % decimation == 0) {
+      const auto& targets = ctl.foot_targets();
+      const auto& feet = ctl.feet_measured();
       if (options.keep_traces) {
         out.t.push_back(t);
         for (int l = 0; l < nlegs; ++l) {
           const auto li = static_cast<std::size_t>(l);
-          out.pep[li].push_back(cruse ? cruse->pep_target(l) : plan.paths[li].pep);
-          out.target[li].push_back(gen->legs()[li].target);
+          out.pep[li].push_back(ctl.pep_target(l));
+          out.target[li].push_back(targets[li]);
           out.foot[li].push_back(feet[li]);
         }
       }
       if (reg) {
-        reg->set(speed_sig, cruse ? cruse->stance_speed() : plan.paths[0].stroke() / (g.tripod.period.si * g.tripod.stance_fraction));
+        reg->set(speed_sig, ctl.stance_speed());
         for (int l = 0; l < nlegs; ++l) {
           const auto li = static_cast<std::size_t>(l);
           const auto& ls = sig[li];
-          const auto& c = gen->legs()[li];
-          reg->set(ls.stance, c.stance ? 1.0 : 0.0);
-          reg->set(ls.pep, cruse ? cruse->pep_target(l) : plan.paths[li].pep);
-          reg->set(ls.tx, c.target.x());
-          reg->set(ls.ty, c.target.y());
-          reg->set(ls.tz, c.target.z());
+          reg->set(ls.stance, ctl.stance(l) ? 1.0 : 0.0);
+          reg->set(ls.pep, ctl.pep_target(l));
+          reg->set(ls.tx, targets[li].x());
+          reg->set(ls.ty, targets[li].y());
+          reg->set(ls.tz, targets[li].z());
           reg->set(ls.fx, feet[li].x());
           reg->set(ls.fy, feet[li].y());
           reg->set(ls.fz, feet[li].z());
@@ -192,8 +154,10 @@ GaitSimResult simulate_gait(const dsl::LoadedScenario& loaded, const model::Mode
     }
     ++step;
   });
-  out.events = gen->events();
+  out.events = ctl.gait().events();
+  out.ik_off_target = ctl.ik_off_target();
   out.end_time = clock.seconds(out.run.end);
+  gait::CruseGait* cruse = ctl.cruse();
   for (int l = 0; l < nlegs; ++l) {
     out.clamps.push_back(cruse ? cruse->clamp_count(l) : 0);
     out.held.push_back(cruse ? cruse->held_ticks(l) : 0);

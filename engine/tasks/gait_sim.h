@@ -1,7 +1,8 @@
 #pragma once
 // The gait pipeline of a scenario: foot paths checked against the workspace before a run, then
-// gait generator -> IK (the scenario's `ik:` method) -> kinematic plant at the control rate,
-// with the swing switch fed by forward kinematics of the measured joint angles.
+// control::WalkingController (gait generator -> IK with the scenario's `ik:` method, the swing
+// switch fed by forward kinematics of the measured joint angles) on the kinematic plant at the
+// control rate, the same controller the Bullet and hardware plants run.
 #include <Eigen/Core>
 #include <atomic>
 #include <cstdint>

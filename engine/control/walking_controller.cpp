@@ -1,0 +1,238 @@
+#include "control/walking_controller.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/errors.h"
+#include "gait/tripod.h"
+#include "kinematics/forward.h"
+
+namespace blaberus::control {
+namespace {
+
+constexpr double kOffTarget = 0.05 * 0.0254;  // [m]
+constexpr const char* kName = "walking controller";
+
+std::size_t at(int i) { return static_cast<std::size_t>(i); }
+
+}  // namespace
+
+WalkingController::WalkingController(WalkingControllerSetup setup, const sim::Plant& plant) : s_(std::move(setup)) {
+  check_setup(plant);
+  const model::Model& m = *s_.model;
+  const std::size_t nj = at(m.joint_count()), nl = m.legs.size();
+  q_target_.assign(nj, 0.0);
+  duties_.assign(nj * sim::kValvesPerJoint, 0.0);
+  prev_q_.assign(nj, 0.0);
+  prev_t_.assign(nj, 0.0);
+  has_prev_.assign(nj, 0);
+  measured_x_.assign(nl, 0.0);
+  feet_.assign(nl, Eigen::Vector3d::Zero());
+  foot_targets_.assign(nl, Eigen::Vector3d::Zero());
+  int max_dof = 0;
+  for (const auto& leg : m.legs) max_dof = std::max(max_dof, leg.dof());
+  leg_q_.assign(at(max_dof), 0.0);
+  choose_interfaces(plant);
+
+  if (s_.hold_pose) {
+    q_target_ = s_.hold_q;
+    for (std::size_t l = 0; l < nl; ++l)
+      foot_targets_[l] = kinematics::foot_position(m.legs[l], std::span<const double>(q_target_).subspan(at(m.legs[l].first_joint), at(m.legs[l].dof())));
+    return;
+  }
+  const dsl::GaitConfig& g = *s_.gait;
+  if (g.generator == dsl::GaitGenerator::Tripod) {
+    gait_ = std::make_unique<gait::TripodGait>(s_.paths, g.tripod.period.si, g.tripod.stance_fraction);
+  } else {
+    auto o = gait::cruse_options(g, s_.control_dt);
+    o.pep_ranges = s_.pep_ranges;
+    o.initial_phases = s_.initial_phases;
+    auto c = std::make_unique<gait::CruseGait>(s_.paths, o);
+    cruse_ = c.get();
+    gait_ = std::move(c);
+  }
+  timeline_ = g.timeline;
+  std::stable_sort(timeline_.begin(), timeline_.end(), [](const auto& a, const auto& b) { return a.at.si < b.at.si; });
+  // The first pose, from the gait's first targets. The MMP solver is warm-started from its last
+  // answer, so this solve is also what the first tick's solve starts from.
+  for (std::size_t l = 0; l < nl; ++l) {
+    const Eigen::Vector3d& target = gait_->legs()[l].target;
+    foot_targets_[l] = target;
+    const ik::JointVector q = s_.solvers[l].solve(target);
+    for (int j = 0; j < m.legs[l].dof(); ++j) q_target_[at(m.legs[l].first_joint + j)] = q(j);
+  }
+}
+
+void WalkingController::check_setup(const sim::Plant& plant) {
+  if (!s_.model) throw InputError(std::string(kName) + ": no model");
+  const model::Model& m = *s_.model;
+  const int nj = m.joint_count();
+  const std::size_t nl = m.legs.size();
+  if (!(s_.control_dt > 0.0) || !std::isfinite(s_.control_dt))
+    throw InputError(fmt::format("{}: the control period must be positive, not {} s", kName, s_.control_dt));
+  if (plant.layout().joint_count() != nj)
+    throw InputError(fmt::format("{} drives {} joints but plant '{}' has {}", kName, nj, plant.name(), plant.layout().joint_count()));
+  for (const auto& leg : m.legs)
+    for (int j = 0; j < leg.dof(); ++j) {
+      const std::string want = leg.name + "." + leg.joints[at(j)];
+      if (plant.layout().joint_name(leg.first_joint + j) != want)
+        throw InputError(fmt::format("plant '{}' has joint {} where the model has {}", plant.name(),
+                                     plant.layout().joint_name(leg.first_joint + j), want));
+    }
+  if (s_.hold_pose) {
+    if (static_cast<int>(s_.hold_q.size()) != nj)
+      throw InputError(fmt::format("{}: {} angles to hold for {} joints", kName, s_.hold_q.size(), nj));
+    for (double q : s_.hold_q)
+      if (!std::isfinite(q)) throw InputError(fmt::format("{}: an angle to hold is {}", kName, q));
+    return;
+  }
+  if (!s_.gait) throw InputError(std::string(kName) + ": no gait configuration (or set hold_pose)");
+  if (s_.paths.size() != nl || s_.solvers.size() != nl)
+    throw InputError(fmt::format("{}: {} foot paths and {} IK solvers for {} legs", kName, s_.paths.size(), s_.solvers.size(), nl));
+  if (s_.gait->generator == dsl::GaitGenerator::Tripod)
+    for (std::size_t i = 0; i < s_.gait->timeline.size(); ++i)
+      if (s_.gait->timeline[i].speed)
+        throw InputError(fmt::format("gait.timeline[{}].speed: the pre-planned tripod has a fixed period; speed events need the Cruse network", i));
+}
+
+void WalkingController::choose_interfaces(const sim::Plant& plant) {
+  const int nj = plant.layout().joint_count();
+  const sim::InterfaceSet produces =
+      s_.pneumatics ? sim::CommandInterface::Position | sim::CommandInterface::ValveDuty : sim::InterfaceSet(sim::CommandInterface::Position);
+  mode_.assign(at(nj), sim::CommandInterface::Position);
+  int first = -1, bad = 0;
+  sim::InterfaceSet first_has;
+  for (int j = 0; j < nj; ++j) {
+    const sim::InterfaceSet has = plant.accepts(j);
+    if (has.contains(sim::CommandInterface::Position)) continue;
+    if (s_.pneumatics && has.contains(sim::CommandInterface::ValveDuty)) {
+      mode_[at(j)] = sim::CommandInterface::ValveDuty;
+      any_valves_ = true;
+      continue;
+    }
+    if (first < 0) {
+      first = j;
+      first_has = has;
+    }
+    ++bad;
+  }
+  if (first >= 0) {
+    std::string msg = fmt::format("{} commands {} but plant '{}' {} on joint {}", kName, produces.str(), plant.name(),
+                                  first_has.empty() ? "accepts no commands" : "accepts only " + first_has.str(),
+                                  plant.layout().joint_name(first));
+    if (bad > 1) msg += fmt::format(" (and {} more joint{})", bad - 1, bad > 2 ? "s" : "");
+    if (!s_.pneumatics && first_has.contains(sim::CommandInterface::ValveDuty)) msg += "; valve duties need the robot's pneumatics";
+    throw InputError(msg);
+  }
+  if (!any_valves_) return;
+  const auto& pm = *s_.pneumatics;
+  if (pm.joint_count() != nj)
+    throw InputError(fmt::format("{}: the pneumatics actuate {} joints, the plant has {}", kName, pm.joint_count(), nj));
+  if (static_cast<int>(s_.joint_control.gains.size()) != nj)
+    throw InputError(fmt::format("{}: joint control has gains for {} joints, the plant has {}", kName, s_.joint_control.gains.size(), nj));
+  if (s_.joint_control.kind == dsl::JointControlKind::Torque)
+    throw InputError(fmt::format("joint_control.kind: torque control needs a torque demand, and the {} makes joint angle targets "
+                                 "(plant '{}' takes valve duties on joint {}); use p or pd",
+                                 kName, plant.name(), plant.layout().joint_name(static_cast<int>(
+                                                          std::find(mode_.begin(), mode_.end(), sim::CommandInterface::ValveDuty) - mode_.begin()))));
+}
+
+void WalkingController::operator()(const sim::Sensors& sensors, sim::Commands& cmd) {
+  measure(sensors);
+  if (gait_) plan(sensors.time.seconds);
+  for (int j = 0; j < static_cast<int>(mode_.size()); ++j)
+    if (mode_[at(j)] == sim::CommandInterface::Position) cmd.set_position(j, q_target_[at(j)]);
+  if (any_valves_) drive_valves(sensors, cmd);
+  ++step_;
+}
+
+void WalkingController::measure(const sim::Sensors& sensors) {
+  const model::Model& m = *s_.model;
+  for (std::size_t l = 0; l < m.legs.size(); ++l) {
+    const auto& leg = m.legs[l];
+    for (int j = 0; j < leg.dof(); ++j) leg_q_[at(j)] = sensors.joint(leg.first_joint + j).angle.value_or(0.0);
+    feet_[l] = kinematics::foot_position(leg, std::span<const double>(leg_q_).first(at(leg.dof())));
+    measured_x_[l] = feet_[l].x();
+  }
+}
+
+void WalkingController::plan(double t) {
+  const double dt = s_.control_dt;
+  while (next_event_ < timeline_.size() && timeline_[next_event_].at.si <= t + 0.5 * dt) {
+    if (timeline_[next_event_].speed) command_speed(timeline_[next_event_].speed->si);
+    ++next_event_;
+  }
+  // The first tick plays the gait's initial state, the pose the constructor solved.
+  if (step_ > 0) gait_->step(t, dt, measured_x_);
+  const model::Model& m = *s_.model;
+  for (std::size_t l = 0; l < m.legs.size(); ++l) {
+    const auto& leg = m.legs[l];
+    const Eigen::Vector3d& target = gait_->legs()[l].target;
+    foot_targets_[l] = target;
+    const ik::JointVector q = s_.solvers[l].solve(target);
+    if ((kinematics::foot_position(leg, ik::as_span(q)) - target).norm() > kOffTarget) ++ik_off_;
+    for (int j = 0; j < leg.dof(); ++j) q_target_[at(leg.first_joint + j)] = q(j);
+  }
+}
+
+void WalkingController::drive_valves(const sim::Sensors& sensors, sim::Commands& cmd) {
+  const auto& pm = *s_.pneumatics;
+  const auto& c = s_.joint_control;
+  const double t = sensors.time.seconds;
+  for (int j = 0; j < static_cast<int>(mode_.size()); ++j) {
+    if (mode_[at(j)] != sim::CommandInterface::ValveDuty) continue;
+    const sim::JointSensors& js = sensors.joint(j);
+    std::array<double, sim::kValvesPerJoint> d{};  // closed: without an angle the air stays trapped
+    if (js.angle) {
+      JointFeedback f;
+      f.q = *js.angle;
+      if (js.velocity)
+        f.qdot = *js.velocity;
+      else if (has_prev_[at(j)] && t > prev_t_[at(j)])
+        f.qdot = (f.q - prev_q_[at(j)]) / (t - prev_t_[at(j)]);
+      prev_q_[at(j)] = f.q;
+      prev_t_[at(j)] = t;
+      has_prev_[at(j)] = 1;
+      d = joint_duties(joint_demand(c.kind, c.gains[at(j)], JointDemand{q_target_[at(j)], 0.0}, f), pm.joints[at(j)].flexion, c.deadband);
+    }
+    if (c.reflex && js.flexor_pressure && js.extensor_pressure) {
+      const double p_gauge[2] = {*js.flexor_pressure - pm.atmosphere, *js.extensor_pressure - pm.atmosphere};
+      const double p_min[2] = {pm.lines[at(2 * j)].reflex_pressure_gauge, pm.lines[at(2 * j + 1)].reflex_pressure_gauge};
+      apply_reflex(d, p_gauge, p_min, c.reflex_gain);
+    }
+    cmd.set_duties(j, d);
+    std::copy(d.begin(), d.end(), duties_.begin() + static_cast<std::ptrdiff_t>(sim::kValvesPerJoint * j));
+  }
+}
+
+bool WalkingController::stance(int leg) const { return gait_ ? gait_->legs().at(at(leg)).stance : true; }
+
+double WalkingController::stance_speed() const {
+  if (cruse_) return cruse_->stance_speed();
+  if (!gait_) return 0.0;
+  // Every tripod leg covers its stroke in the same stance time; the front leg is the reference.
+  return s_.paths[0].stroke() / (s_.gait->tripod.period.si * s_.gait->tripod.stance_fraction);
+}
+
+double WalkingController::pep_target(int leg) const {
+  if (cruse_) return cruse_->pep_target(leg);
+  if (at(leg) < s_.paths.size()) return s_.paths[at(leg)].pep;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+const gait::Gait& WalkingController::gait() const {
+  if (!gait_) throw RunError(std::string(kName) + " holds a pose; it has no gait");
+  return *gait_;
+}
+
+void WalkingController::command_speed(double v) {
+  if (!cruse_)
+    throw InputError(gait_ ? "the pre-planned tripod has a fixed period; speed changes need the Cruse network"
+                           : std::string(kName) + " holds a pose; it has no speed to change");
+  cruse_->command_speed(v);
+}
+
+}  // namespace blaberus::control

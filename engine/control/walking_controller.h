@@ -1,0 +1,97 @@
+#pragma once
+// The control pipeline as one object that runs unchanged on every plant (kinematic, Bullet,
+// hardware): gait -> foot targets -> IK -> joint targets, and on joints where the plant takes
+// valve duties, joint control with the tensioning reflex -> duty cycles. It sees the plant only
+// through Sensors and Commands; which interface each joint gets is decided once, when it is made.
+//
+// Sensor gaps, per joint and per tick (a real robot has them):
+//   - no velocity reading: the backward difference of the last two angle readings is used;
+//   - no angle reading: forward kinematics counts the joint as 0 rad (as the gait tasks always
+//     did) and a valve-driven joint closes its valves (its air stays trapped) that tick, apart
+//     from an inlet the tensioning reflex opens;
+//   - a line pressure missing: the tensioning reflex is off on that joint for the tick, the
+//     P/PD demand still acts.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "control/joint_control.h"
+#include "dsl/gait_config.h"
+#include "gait/cruse.h"
+#include "gait/foot_path.h"
+#include "gait/generator.h"
+#include "gait/path_check.h"
+#include "ik/leg_solver.h"
+#include "model/model.h"
+#include "pneumatics/pneumatic_model.h"
+#include "sim/commands.h"
+#include "sim/plant.h"
+#include "sim/sensors.h"
+
+namespace blaberus::control {
+
+struct WalkingControllerSetup {
+  const model::Model* model = nullptr;
+  std::vector<gait::FootPath> paths;       // per leg, canonical order (tasks::plan_gait)
+  std::vector<gait::PepRange> pep_ranges;  // per leg (cruse)
+  const dsl::GaitConfig* gait = nullptr;   // generator, tripod, cruse, timeline
+  std::vector<double> initial_phases;      // cruse
+  std::vector<ik::LegSolver> solvers;      // one per leg, canonical order (tasks::make_leg_solver)
+  double control_dt = 0;                   // [s]
+  // Only for plants that take valve duties:
+  const pneumatics::PneumaticModel* pneumatics = nullptr;
+  ControllerSettings joint_control;  // make_controller(...) (gains per joint, reflex)
+  bool hold_pose = false;            // standing: no gait, hold `hold_q` (joint targets) instead
+  std::vector<double> hold_q;        // [rad] per joint
+};
+
+class WalkingController {
+ public:
+  // Asks `plant` accepts(j) once per joint, here, and keeps no reference to it: a joint gets
+  // position targets when the plant accepts them, else valve duties (needs `pneumatics`), else
+  // InputError naming the joint. Also InputError for torque joint control on valve joints (the
+  // pipeline makes angle targets, no torque demand) and for speed events on the tripod.
+  // Solves the first pose here, so joint_targets() tells a simulated plant where to start.
+  WalkingController(WalkingControllerSetup setup, const sim::Plant& plant);
+
+  // One control tick; usable as sim::Controller (through std::ref or a lambda).
+  void operator()(const sim::Sensors& sensors, sim::Commands& cmd);
+
+  // What it decided this tick, for the recorder; storage allocated once.
+  std::span<const double> joint_targets() const { return q_target_; }  // [rad] per joint
+  const std::vector<Eigen::Vector3d>& foot_targets() const { return foot_targets_; }  // BC frame per leg
+  const std::vector<Eigen::Vector3d>& feet_measured() const { return feet_; }  // FK of measured angles
+  bool stance(int leg) const;
+  double stance_speed() const;      // [m/s] of the reference (front) leg; 0 when holding a pose
+  double pep_target(int leg) const;  // [m] x in the BC frame; the nominal PEP for the tripod
+  std::int64_t ik_off_target() const { return ik_off_; }  // answers whose FK misses by > 0.05 in
+  const gait::Gait& gait() const;   // RunError when holding a pose
+  gait::CruseGait* cruse() { return cruse_; }  // nullptr for the tripod and when holding a pose
+  void command_speed(double v);     // [m/s]; InputError for the tripod (its period is fixed)
+  std::span<const double> duties() const { return duties_; }  // valve_index order; 0 on position joints
+  sim::CommandInterface interface_of(int joint) const { return mode_.at(static_cast<std::size_t>(joint)); }
+
+ private:
+  void check_setup(const sim::Plant& plant);
+  void choose_interfaces(const sim::Plant& plant);
+  void measure(const sim::Sensors& sensors);
+  void plan(double t);
+  void drive_valves(const sim::Sensors& sensors, sim::Commands& cmd);
+
+  WalkingControllerSetup s_;
+  std::unique_ptr<gait::Gait> gait_;
+  gait::CruseGait* cruse_ = nullptr;
+  std::vector<dsl::TimelineEvent> timeline_;  // sorted by time
+  std::size_t next_event_ = 0;
+  std::vector<sim::CommandInterface> mode_;
+  bool any_valves_ = false;
+  std::vector<double> q_target_, leg_q_, measured_x_, duties_;
+  std::vector<Eigen::Vector3d> foot_targets_, feet_;
+  std::vector<double> prev_q_, prev_t_;  // last angle reading per joint, for velocity estimates
+  std::vector<char> has_prev_;
+  std::int64_t step_ = 0, ik_off_ = 0;
+};
+
+}  // namespace blaberus::control
