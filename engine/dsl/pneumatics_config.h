@@ -13,7 +13,6 @@
 
 namespace blaberus::dsl {
 
-using Damping = Q<Dim{0, 1, -1, 0}>;          // N*s/m
 using AngularDamping = Q<Dim{2, 1, -1, -1}>;  // N*m*s/rad
 using PerAngle = Q<Dim{0, 0, 0, -1}>;         // 1/rad: duty per radian of error
 using TimePerAngle = Q<Dim{0, 0, 1, -1}>;     // s/rad: duty per rad/s
@@ -246,10 +245,22 @@ struct JointGains {
   }
 };
 
+// A second gain set for walking with ground contact (the seed tuned air and ground gains apart).
+struct GroundGainsConfig {
+  JointGains gains;
+  std::map<std::string, JointGains> joint_gains;
+  template <class A>
+  void visit(A& a) {
+    a.field("gains", gains, "gains of every joint");
+    a.field("joint_gains", joint_gains, "per-joint gains, by joint name (RF.cf)");
+  }
+};
+
 struct JointControlConfig {
   JointControlKind kind = JointControlKind::P;
   JointGains gains;
   std::map<std::string, JointGains> joint_gains;  // "RF.cf" -> gains
+  std::optional<GroundGainsConfig> ground;        // walking with ground contact; default: the gains above
   double deadband = 0.02;                         // |duty| below this opens no valve
   double reflex_gain = 5.0;                       // inlet duty per unit of relative pressure deficit
   template <class A>
@@ -257,6 +268,7 @@ struct JointControlConfig {
     a.field("kind", kind, "p (the seed) | pd | torque");
     a.field("gains", gains, "gains of every joint");
     a.field("joint_gains", joint_gains, "per-joint gains, by joint name (RF.cf)");
+    a.field("ground", ground, "walking task: the gain set used with ground contact (supported, ground, standing); air walking uses the gains above");
     a.field("deadband", deadband, "duty demands below this open no valve", {.min = "0", .max = "0.5"});
     a.field("reflex_gain", reflex_gain, "tensioning reflex: inlet duty per relative pressure deficit", {.min = "0"});
   }

@@ -69,11 +69,15 @@ struct InertiaConfig {
 struct SegmentConfig {
   Mass mass;
   std::optional<InertiaConfig> inertia;
+  std::string joint;            // the joint this segment turns with (its rigid body in dynamics)
+  std::optional<Vec3L> com;     // centre of mass in the segment's frame
   std::string note;
   template <class A>
   void visit(A& a) {
     a.field("mass", mass, "segment mass (lb is pound-mass)", {.required = true, .min = "0 kg"});
     a.field("inertia", inertia, "inertia tensor in the segment's frame, at its centre of mass");
+    a.field("joint", joint, "the joint this segment turns with (gamma, beta, alpha, cf, ft): its rigid body in the dynamics");
+    a.field("com", com, "centre of mass in the segment's frame (origin at that joint, axes as meshes/README.md); default: the middle of the segment");
     a.field("note", note, "where the numbers come from");
   }
 };
@@ -114,10 +118,13 @@ using RomSet = std::map<std::string, LegRom>;      // leg (RF, LM, ...) -> joint
 struct BodyConfig {
   Length length;
   Mass total_mass;
+  Length width{10 * 0.0254}, height{3 * 0.0254};
   template <class A>
   void visit(A& a) {
     a.field("length", length, "body length", {.min = "0 m"});
     a.field("total_mass", total_mass, "mass of the whole robot", {.min = "0 kg"});
+    a.field("width", width, "body width (dynamics: the body is a box of length x width x height)", {.min = "1 mm"});
+    a.field("height", height, "body thickness; the seed's \"body height\" of the bounce figure", {.min = "1 mm"});
   }
 };
 

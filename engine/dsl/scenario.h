@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dsl/dynamics_config.h"
 #include "dsl/gait_config.h"
 #include "dsl/ik_config.h"
 #include "dsl/render_config.h"
@@ -15,14 +16,14 @@
 
 namespace blaberus::dsl {
 
-enum class TaskKind { Workspace, IkGrid, IkTrain, IkValidation, ActuatorTestRig, MuscleForceMap, JointStep, Gait };
+enum class TaskKind { Workspace, IkGrid, IkTrain, IkValidation, ActuatorTestRig, MuscleForceMap, JointStep, Gait, Walking };
 template <>
 struct EnumNames<TaskKind> {
   static constexpr std::array names{std::pair{TaskKind::Workspace, "workspace"}, std::pair{TaskKind::IkGrid, "ik_grid"},
                                     std::pair{TaskKind::IkTrain, "ik_train"}, std::pair{TaskKind::IkValidation, "ik_validation"},
                                     std::pair{TaskKind::ActuatorTestRig, "actuator_test_rig"},
                                     std::pair{TaskKind::MuscleForceMap, "muscle_force_map"}, std::pair{TaskKind::JointStep, "joint_step"},
-                                    std::pair{TaskKind::Gait, "gait"}};
+                                    std::pair{TaskKind::Gait, "gait"}, std::pair{TaskKind::Walking, "walking"}};
 };
 
 enum class BackendKind { Kinematic, Bullet, Hardware };
@@ -106,6 +107,8 @@ struct Scenario {
   ForceMapTaskConfig muscle_force_map;
   JointStepConfig joint_step;
   GaitConfig gait;
+  DynamicsConfig dynamics;
+  WalkingConfig walking;
   OutputConfig output;
   std::optional<RenderConfig> render;
   template <class A>
@@ -113,7 +116,7 @@ struct Scenario {
     a.field("schema_version", schema_version, "scenario language version this file is written for", {.required = true, .min = "1", .max = "1"});
     a.field("name", name, "scenario name (run folders are named after it); default: the file name");
     a.field("description", description, "what the scenario is for");
-    a.field("task", task, "what the scenario does: workspace | ik_grid | ik_train | ik_validation | actuator_test_rig | muscle_force_map | joint_step | gait", {.required = true});
+    a.field("task", task, "what the scenario does: workspace | ik_grid | ik_train | ik_validation | actuator_test_rig | muscle_force_map | joint_step | gait | walking", {.required = true});
     a.field("backend", backend, "where it runs: kinematic | bullet | hardware");
     a.field("seed", seed, "random seed; the same seed gives the same numbers");
     a.field("robot", robot, "the robot: a robot file (robots/robot5.yaml) or its contents", {.required = true});
@@ -128,6 +131,8 @@ struct Scenario {
     a.field("muscle_force_map", muscle_force_map, "settings of the muscle_force_map task (seed figure 42)");
     a.field("joint_step", joint_step, "settings of the joint_step task");
     a.field("gait", gait, "settings of the gait task (foot paths, tripod, Cruse network, kinematic plant)");
+    a.field("dynamics", dynamics, "the Bullet plant: physics step, contacts, feet, terrain, ground model, sensors, divergence guard");
+    a.field("walking", walking, "settings of the walking task (mode air | supported | ground | standing, duration, initial state)");
     a.field("output", output, "what the run writes");
     a.field("render", render, "snapshots of the run under snapshots/ (OSMesa): {at: [0.6 s], views: [side, iso]} or {every: 50 ms}");
     a.ignore("params");

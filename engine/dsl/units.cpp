@@ -99,6 +99,7 @@ std::string dim_name(const Dim& d) {
   if (d == dims::Volume) return "volume";
   if (d == dims::Temperature) return "temperature";
   if (d == dims::SonicConductance) return "sonic conductance";
+  if (d == Dim{0, 1, -2, 0}) return "force per length";  // a spring stiffness
   return si_symbol(d);
 }
 
@@ -147,6 +148,9 @@ std::string units_for(const Dim& d) {
   if (d == Dim{0, 0, 1, -1}) s = "s/rad, s/deg";
   if (d == Dim{-2, -1, 2, 0}) s = "N^-1*m^-1, s^2/kg/m^2";
   if (d == Dim{0, 1, -1, 0}) s = "kg/s, N*s/m, lbf*s/in";
+  if (d == Dim{0, 1, -2, 0}) s = "N/m, kN/m, lbf/in, kg/s^2";
+  if (d == Dim{1, 0, -2, 0}) s = "m/s^2, in/s^2, mm/s^2";
+  if (d == Dim{1, 1, -1, 0}) s = "N*s, kg*m/s, lbf*s";
   if (d == Dim{2, 1, -1, -1}) s = "kg*m^2/s/rad, N*m*s/rad";
   if (s.empty()) s = si_symbol(d);
   return s;

@@ -1,5 +1,6 @@
 #include "model/model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -142,10 +143,20 @@ struct Compiler {
     for (const Axis a : leg.joint_axis) leg.mirror_sign.push_back(left && a != Axis::Y ? -1 : 1);
 
     for (const auto& [sname, s] : t.segments) {
-      SegmentMass m{sname, s.mass.si, s.inertia.has_value(), Matrix3d::Zero()};
+      SegmentMass m;
+      m.name = sname;
+      m.mass = s.mass.si;
+      m.has_inertia = s.inertia.has_value();
       if (s.inertia) {
         const auto& I = *s.inertia;
         m.inertia << I.xx.si, I.xy.si, I.xz.si, I.xy.si, I.yy.si, I.yz.si, I.xz.si, I.yz.si, I.zz.si;
+      }
+      m.joint = s.joint;
+      if (!m.joint.empty() && std::find(leg.joints.begin(), leg.joints.end(), m.joint) == leg.joints.end())
+        error(tp + ".segments." + sname + ".joint", "leg type " + leg.type + " has no joint '" + m.joint + "'", "name one of its joints");
+      if (s.com) {
+        m.has_com = true;
+        m.com = vec(*s.com);
       }
       leg.segments.push_back(m);
     }
@@ -205,6 +216,8 @@ Model compile_model(const dsl::RobotConfig& cfg, const std::string& rom_set, con
   Model m;
   m.name = cfg.name;
   m.body_length = cfg.body.length.si;
+  m.body_width = cfg.body.width.si;
+  m.body_height = cfg.body.height.si;
   m.total_mass = cfg.body.total_mass.si;
   m.rom_set = rom_set.empty() ? cfg.default_rom : rom_set;
   for (const auto& [k, v] : cfg.rom) m.rom_sets.push_back(k);

@@ -43,6 +43,9 @@ struct SegmentMass {
   double mass = 0.0;         // [kg]
   bool has_inertia = false;
   Matrix3d inertia = Matrix3d::Zero();  // [kg m^2] at the centre of mass, segment frame
+  std::string joint;                    // the joint it turns with ("" when the file names none)
+  bool has_com = false;
+  Vector3d com = Vector3d::Zero();      // [m] segment frame
 };
 
 struct LegModel {
@@ -70,7 +73,7 @@ struct Model {
   std::string rom_set;                 // the active ROM set
   std::vector<std::string> rom_sets;   // all sets in the file
   std::vector<LegModel> legs;          // canonical order
-  double body_length = 0.0;
+  double body_length = 0.0, body_width = 0.0, body_height = 0.0;
   double total_mass = 0.0;
   std::string fingerprint;             // geometry + active ROM + convention
   int joint_count() const;

@@ -18,6 +18,7 @@ RomRequest requested_rom(const dsl::Scenario& s) {
     case dsl::TaskKind::MuscleForceMap:
     case dsl::TaskKind::JointStep: return {};
     case dsl::TaskKind::Gait: return {s.gait.rom, "gait.rom"};
+    case dsl::TaskKind::Walking: return {s.gait.rom, "gait.rom"};
   }
   return {};
 }
@@ -32,6 +33,7 @@ void validate_task(const dsl::LoadedScenario& loaded, const model::Model& model)
     case dsl::TaskKind::MuscleForceMap: validate_force_map(loaded); return;
     case dsl::TaskKind::JointStep: validate_joint_step(loaded, model); return;
     case dsl::TaskKind::Gait: validate_gait(loaded, model); return;
+    case dsl::TaskKind::Walking: validate_walking(loaded, model); return;
   }
 }
 
@@ -52,6 +54,7 @@ bool run_task(TaskContext& ctx) {
     case dsl::TaskKind::MuscleForceMap: return run_force_map(ctx);
     case dsl::TaskKind::JointStep: return run_joint_step(ctx);
     case dsl::TaskKind::Gait: return run_gait(ctx);
+    case dsl::TaskKind::Walking: return run_walking(ctx);
   }
   return true;
 }

@@ -50,6 +50,8 @@ bool run_ik_validation(TaskContext& ctx);
 void validate_ik_validation(const dsl::LoadedScenario& loaded, const model::Model& model);
 
 bool run_gait(TaskContext& ctx);
+bool run_walking(TaskContext& ctx);
+void validate_walking(const dsl::LoadedScenario& loaded, const model::Model& model);
 void validate_gait(const dsl::LoadedScenario& loaded, const model::Model& model);
 
 // Where `blaberus ik train` installs the weights.json an ik_train run writes.

@@ -22,6 +22,17 @@ description: >-
 body:
   length: 40 in
   total_mass: 33 lb
+  # ASSUMPTION (dynamics): the body is a box of length x width x height with its centre of mass
+  # at the body origin; its mass is total_mass minus the legs (table 8 gives no body row).
+  width: 10 in
+  height: 3 in
+
+# ASSUMPTION (dynamics): table 8 gives no centres of mass. Every segment's centre of mass is at
+# the middle of the segment, halfway between its joint and the next joint (the foot for the
+# tibia); give `com: [x, y, z]` in the segment's frame to override. Each segment names the joint
+# it turns with (`joint:`): that is its rigid body in the Bullet model. Segments without an
+# inertia tensor are uniform rods of radius 0.375 in along the segment. A run's dynamics.json
+# lists every link's mass, centre of mass and principal inertia as the engine uses them.
 default_rom: design
 
 legs:
@@ -44,11 +55,11 @@ legs:
     tibia: 5.80 in
     table_lengths: [4.452 in, 5.036 in, 5.864 in, 5.80 in]   # table 1
     segments:   # table 8 (lb and lb*in^2); the tibia's inertia is missing in the seed
-      gamma: {mass: 2.27220e-1 lb, inertia: {xx: 6.227630e-1 lb*in^2, yy: 7.774512e-2 lb*in^2, zz: 5.538451e-1 lb*in^2, yz: 5.532458e-2 lb*in^2}}
-      beta: {mass: 4.4052402e-1 lb, inertia: {xx: 2.618703 lb*in^2, yy: 1.651737 lb*in^2, zz: 1.196265 lb*in^2, yz: 6.267821e-2 lb*in^2}}
-      coxa: {mass: 5.5715623e-1 lb, inertia: {xx: 1.860429 lb*in^2, yy: 2.098623 lb*in^2, zz: 1.463382 lb*in^2, xy: 1.724261e-2 lb*in^2, xz: -6.916335e-1 lb*in^2, yz: -4.333645e-2 lb*in^2}}
-      femur: {mass: 4.4036821e-1 lb, inertia: {xx: 2.954373 lb*in^2, yy: 2.998603 lb*in^2, zz: 4.371915e-1 lb*in^2, yz: -3.015959e-1 lb*in^2}}
-      tibia: {mass: 2.2963843e-1 lb, note: "table 8 prints no inertia for the front tibia"}
+      gamma: {joint: gamma, mass: 2.27220e-1 lb, inertia: {xx: 6.227630e-1 lb*in^2, yy: 7.774512e-2 lb*in^2, zz: 5.538451e-1 lb*in^2, yz: 5.532458e-2 lb*in^2}}
+      beta: {joint: beta, mass: 4.4052402e-1 lb, inertia: {xx: 2.618703 lb*in^2, yy: 1.651737 lb*in^2, zz: 1.196265 lb*in^2, yz: 6.267821e-2 lb*in^2}}
+      coxa: {joint: alpha, mass: 5.5715623e-1 lb, inertia: {xx: 1.860429 lb*in^2, yy: 2.098623 lb*in^2, zz: 1.463382 lb*in^2, xy: 1.724261e-2 lb*in^2, xz: -6.916335e-1 lb*in^2, yz: -4.333645e-2 lb*in^2}}
+      femur: {joint: cf, mass: 4.4036821e-1 lb, inertia: {xx: 2.954373 lb*in^2, yy: 2.998603 lb*in^2, zz: 4.371915e-1 lb*in^2, yz: -3.015959e-1 lb*in^2}}
+      tibia: {joint: ft, mass: 2.2963843e-1 lb, note: "table 8 prints no inertia for the front tibia"}
 
   middle:
     attachment: [0 in, -5 in, 0 in]
@@ -65,10 +76,10 @@ legs:
     tibia: 6.625 in
     table_lengths: [4.15 in, 4.334 in, 7.16 in, 6.625 in]   # table 3
     segments:   # table 8; the middle tibia's inertia is garbled in the seed and left out
-      beta: {mass: 4.9607907e-1 lb, inertia: {xx: 3.369076 lb*in^2, yy: 1.837608 lb*in^2, zz: 1.762069 lb*in^2, yz: 1.963261e-1 lb*in^2}}
-      coxa: {mass: 7.0766341e-1 lb, inertia: {xx: 4.173249 lb*in^2, yy: 3.752697 lb*in^2, zz: 2.53096 lb*in^2, xy: 3.527953e-2 lb*in^2, xz: -1.272201 lb*in^2, yz: -3.673386e-2 lb*in^2}}
-      femur: {mass: 5.7020337e-1 lb, inertia: {xx: 4.880589 lb*in^2, yy: 5.123895 lb*in^2, zz: 7.741752e-1 lb*in^2, xy: -2.310586e-4 lb*in^2, xz: -3.501823e-3 lb*in^2, yz: -4.125603e-1 lb*in^2}}
-      tibia: {mass: 2.5642978e-1 lb, note: "table 8's inertia for the middle tibia is unreadable"}
+      beta: {joint: beta, mass: 4.9607907e-1 lb, inertia: {xx: 3.369076 lb*in^2, yy: 1.837608 lb*in^2, zz: 1.762069 lb*in^2, yz: 1.963261e-1 lb*in^2}}
+      coxa: {joint: alpha, mass: 7.0766341e-1 lb, inertia: {xx: 4.173249 lb*in^2, yy: 3.752697 lb*in^2, zz: 2.53096 lb*in^2, xy: 3.527953e-2 lb*in^2, xz: -1.272201 lb*in^2, yz: -3.673386e-2 lb*in^2}}
+      femur: {joint: cf, mass: 5.7020337e-1 lb, inertia: {xx: 4.880589 lb*in^2, yy: 5.123895 lb*in^2, zz: 7.741752e-1 lb*in^2, xy: -2.310586e-4 lb*in^2, xz: -3.501823e-3 lb*in^2, yz: -4.125603e-1 lb*in^2}}
+      tibia: {joint: ft, mass: 2.5642978e-1 lb, note: "table 8's inertia for the middle tibia is unreadable"}
 
   rear:
     attachment: [-13 in, -5 in, 0 in]
@@ -84,9 +95,9 @@ legs:
     tibia: 9.875 in
     table_lengths: [1.75 in, 5.5 in, 7.74 in, 9.875 in]   # table 5
     segments:   # table 8 (its third rear row is labelled "Femur" again; it is the tibia)
-      coxa: {mass: 7.0427385e-1 lb, inertia: {xx: 2.026711 lb*in^2, yy: 5.259318 lb*in^2, zz: 5.742432 lb*in^2, xy: 1.184812e-1 lb*in^2, xz: 1.752532e-1 lb*in^2, yz: -2.973040e-2 lb*in^2}}
-      femur: {mass: 5.7845330e-1 lb, note: "table 8's inertia for the rear femur is unreadable"}
-      tibia: {mass: 2.7244938e-1 lb, inertia: {xx: 4.877462 lb*in^2, yy: 6.465154e-2 lb*in^2, zz: 4.877484 lb*in^2, xy: 8.794328e-2 lb*in^2, xz: 2.341940e-5 lb*in^2, yz: -1.361265e-3 lb*in^2}}
+      coxa: {joint: beta, mass: 7.0427385e-1 lb, inertia: {xx: 2.026711 lb*in^2, yy: 5.259318 lb*in^2, zz: 5.742432 lb*in^2, xy: 1.184812e-1 lb*in^2, xz: 1.752532e-1 lb*in^2, yz: -2.973040e-2 lb*in^2}}
+      femur: {joint: cf, mass: 5.7845330e-1 lb, note: "table 8's inertia for the rear femur is unreadable"}
+      tibia: {joint: ft, mass: 2.7244938e-1 lb, inertia: {xx: 4.877462 lb*in^2, yy: 6.465154e-2 lb*in^2, zz: 4.877484 lb*in^2, xy: 8.794328e-2 lb*in^2, xz: 2.341940e-5 lb*in^2, yz: -1.361265e-3 lb*in^2}}
 
 # Meshes drawing each segment (renderer, URDF export): the parametric meshes that
 # `blaberus meshes generate` builds from this file's geometry, committed under meshes/robot5/

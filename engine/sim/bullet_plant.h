@@ -1,0 +1,112 @@
+#pragma once
+// The Bullet plant: the robot as a btMultiBody (sim/bullet_world.h) driven by its air muscles.
+// It accepts valve duties (the pneumatic state is integrated in substeps inside every physics
+// step and its torques re-applied every step) and, for tests and studies, joint torques.
+//
+// One base tick is one physics step, so a control period is a whole number of physics steps and
+// simulated time is never dropped. Ground truth (body pose, contacts, air used) is read from the
+// plant directly, never through Sensors.
+#include <Eigen/Geometry>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/model.h"
+#include "pneumatics/system.h"
+#include "sim/bullet_world.h"
+#include "sim/plant.h"
+
+namespace blaberus::sim {
+
+enum class BodyMode {
+  Free,       // ground and standing
+  Held,       // air walking: the body is fixed in space
+  Supported,  // a constant upward force carries a fraction of the weight
+};
+
+struct DivergenceLimits {
+  double max_joint_velocity = 60;  // [rad/s]
+  double max_kinetic_energy = 200; // [J]
+};
+
+struct ContactEvent {
+  double t = 0;
+  int leg = -1;          // -1: the body
+  int link = -1;
+  std::string part;      // "coxa_II", "femur", "tibia", "body"
+  bool start = true;     // false: the part left the ground
+};
+
+struct BulletPlantOptions {
+  BulletWorldOptions world;
+  BodyMode mode = BodyMode::Free;
+  double support_fraction = 0;     // Supported: share of m g the support carries
+  double joint_damping = 0.4;      // viscous joint friction [N m s/rad]
+  pneumatics::PneumaticOptions pneumatic;
+  std::vector<double> initial_q;                     // joint angles at reset [rad]
+  Eigen::Isometry3d initial_body = Eigen::Isometry3d::Identity();
+  std::vector<double> initial_gauge;                 // per pressure line [Pa, gauge]; empty: atmospheric
+  DivergenceLimits limits;
+  // A ground model at the feet outside Bullet (the seed's spring-damper): world foot position and
+  // velocity in, world force on the foot out. Empty: Bullet's contacts.
+  std::function<Eigen::Vector3d(int leg, const Eigen::Vector3d& p, const Eigen::Vector3d& v, bool& touching)> foot_ground;
+  // A sensor model applied to every reading (quantisation, noise, lag); dt since the last read.
+  std::function<void(Sensors&, double dt)> sensor_filter;
+  std::function<void()> sensor_reset;
+};
+
+class BulletPlant : public Plant {
+ public:
+  // `pm` may be null: then the plant accepts only torques. `ground` shapes are owned by the caller.
+  BulletPlant(const model::Model& model, const pneumatics::PneumaticModel* pm, const RobotDynamics& rd, BulletPlantOptions options,
+              const std::vector<GroundPiece>& ground, Clock clock);
+  ~BulletPlant() override;
+
+  InterfaceSet accepts(int joint) const override;
+
+  // A new initial state (joint angles, body pose, line pressures), then reset() to it.
+  void restart_from(std::vector<double> q, const Eigen::Isometry3d& body, std::vector<double> gauge);
+
+  // Ground truth, for the recorder and the metrics.
+  const BulletWorld& world() const { return *world_; }
+  const pneumatics::PneumaticState* pneumatic_state() const { return pm_ ? &ps_ : nullptr; }
+  const std::vector<ContactEvent>& contact_events() const { return events_; }
+  double air_used_kg() const { return air_used_; }
+  std::span<const double> joint_torques() const { return tau_; }  // last step's total [N m]
+  std::vector<char> feet_touching() const;
+  std::vector<double> foot_normal_forces() const;
+
+ protected:
+  void do_read(Sensors& out) override;
+  void do_write(const Commands& cmd) override;
+  Ticks do_advance(Ticks n) override;
+  void do_safe_state(SafeStateMode mode) override;
+  void do_reset() override;
+
+ private:
+  bool check_divergence(Ticks at);
+  void track_contacts(double t);
+
+  const model::Model& model_;
+  const pneumatics::PneumaticModel* pm_;
+  BulletPlantOptions o_;
+  std::unique_ptr<BulletWorld> world_;
+  pneumatics::PneumaticState ps_;
+  std::vector<double> q_, qdot_, tau_, tau_pneu_, torque_cmd_, duties_;
+  std::vector<char> torque_mode_;
+  std::vector<Eigen::Vector3d> foot_force_, foot_prev_;
+  std::vector<char> foot_touch_ext_;
+  std::vector<char> part_on_;  // per link + 1 (index 0: the body)
+  std::vector<ContactEvent> events_;
+  double air_used_ = 0;
+  double last_read_ = 0;
+  std::vector<Eigen::Vector3d> com_prev_;
+  Eigen::Vector3d body_prev_ = Eigen::Vector3d::Zero();
+};
+
+// Standard litres (ANR: 20 degC, 1 atm) of an air mass.
+double standard_litres(double kg);
+
+}  // namespace blaberus::sim
