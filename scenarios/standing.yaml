@@ -23,8 +23,8 @@ pneumatics:
 joint_control:
   kind: pd                   # the seed's chapter 7 conclusion: PD control of the air muscles
   gains: {kp: 6 rad^-1, kd: 0.3 s/rad}
-  ground:
-    gains: {kp: 10 rad^-1}
+  ground:                    # the set that holds the standing robot still (README: ground gains)
+    gains: {kp: 6 rad^-1, kd: 0.8 s/rad}
   deadband: 2%
 dynamics:
   physics_step: 1 ms

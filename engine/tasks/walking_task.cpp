@@ -175,7 +175,6 @@ bool run_walking(TaskContext& ctx) {
   tr.cycle_period = s.gait.generator == dsl::GaitGenerator::Tripod ? s.gait.tripod.period.si : 0.0;
   tr.settle = s.walking.settle.si;
 
-  std::int64_t step = 0;
   sim::RunLoop loop(*plant, plant->clock().rate_from_ticks("control period", per_control));
   sim::RunOptions ro;
   ro.duration = plant->clock().ticks("walking.duration", s.walking.duration.si);
@@ -227,7 +226,7 @@ bool run_walking(TaskContext& ctx) {
       registry.set(ls[6], controller.stance(l) ? 1.0 : 0.0);
       registry.set(ls[7], touching[li] ? 1.0 : 0.0);
     }
-    registry.sample(step++, t);
+    registry.sample(v.step, t);
     ctx.progress.update("walking", t, s.walking.duration.si);
   };
   const sim::RunResult result = loop.run(ro, [&](const sim::Sensors& sn, sim::Commands& c) { controller(sn, c); }, observe);

@@ -59,7 +59,6 @@ void BM_WalkingFullChainBullet(benchmark::State& state) {
     sim::RunLoop loop(*rig->plant, rig->plant->clock().rate_from_ticks("control", tasks::control_ticks(loaded)));
     sim::RunOptions ro;
     ro.duration = rig->plant->clock().ticks("bench", 2.0);
-    std::int64_t step = 0;
     const auto r = loop.run(ro, [&](const sim::Sensors& s, sim::Commands& c) { controller(s, c); },
                             [&](const sim::StepView& v) {
                               if (v.step % 10 != 0) return;
@@ -69,7 +68,7 @@ void BM_WalkingFullChainBullet(benchmark::State& state) {
                                 registry.set(ids[k++], controller.joint_targets()[static_cast<std::size_t>(j)]);
                               }
                               for (int l = 0; l < 48; ++l) registry.set(ids[k++], rig->plant->pneumatic_state()->lines[static_cast<std::size_t>(l)].pressure);
-                              registry.sample(step++, v.time.seconds);
+                              registry.sample(v.step, v.time.seconds);
                             });
     registry.close();
     if (r.status == sim::RunStatus::Failed) state.SkipWithError(r.summary().c_str());
