@@ -53,14 +53,15 @@ struct EnumNames<GroundModelKind> {
 };
 
 // Defaults: a third of the seed's 33 lb robot (49 N, a tripod's share) sinks a 20 kN/m foot
-// spring by 2.5 mm; 600 N s/m is near critical damping for that load (2 sqrt(k m) ~ 630 N s/m),
-// so a foot settles without bouncing.
+// spring by 2.5 mm. The force is applied explicitly once per physics step, and what it first
+// acts on is a 0.1 kg tibia: damping b is stable only while b dt / m < 2, so 50 N s/m (0.5 at a
+// 1 ms step; near-critical 600 N s/m diverges within 15 ms, measured).
 struct GroundModelConfig {
   GroundModelKind model = GroundModelKind::Bullet;
   Stiffness stiffness{2e4};
-  Damping damping{600};
+  Damping damping{50};
   Stiffness tangential_stiffness{2e4};
-  Damping tangential_damping{600};
+  Damping tangential_damping{50};
   double static_friction = 0.8;
   double kinetic_friction = 0.6;
   template <class A>

@@ -6,4 +6,4 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 cd "$root"
 bash engine/tools/install-packages.sh
 cmake --workflow --preset release
-./build/release/blaberus run scenarios/workspace_right_legs.yaml "$@"
+./build/release/blaberus run scenarios/air_walking_tripod.yaml "$@"
