@@ -13,7 +13,7 @@ double standard_litres(double kg) { return kg / 1.2041 * 1000.0; }  // ANR densi
 
 BulletPlant::BulletPlant(const model::Model& model, const pneumatics::PneumaticModel* pm, const RobotDynamics& rd,
                          BulletPlantOptions options, const std::vector<GroundPiece>& ground, Clock clock)
-    : Plant("bullet", layout_of(model), clock), model_(model), pm_(pm), o_(std::move(options)) {
+    : Plant("bullet", layout_of(model), clock), pm_(pm), o_(std::move(options)) {
   const auto n = static_cast<std::size_t>(layout().joint_count());
   if (rd.links.size() != n) throw InputError("bullet plant: the dynamics have a different number of joints than the model");
   if (pm_ && static_cast<std::size_t>(pm_->joint_count()) != n)

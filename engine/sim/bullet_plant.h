@@ -89,7 +89,6 @@ class BulletPlant : public Plant {
   bool check_divergence(Ticks at);
   void track_contacts(double t);
 
-  const model::Model& model_;
   const pneumatics::PneumaticModel* pm_;
   BulletPlantOptions o_;
   std::unique_ptr<BulletWorld> world_;

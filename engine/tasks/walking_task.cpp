@@ -27,7 +27,6 @@
 namespace blaberus::tasks {
 namespace {
 
-constexpr double kIn = 0.0254;
 
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 

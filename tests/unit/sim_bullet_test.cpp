@@ -21,7 +21,7 @@ namespace blaberus::sim {
 namespace {
 
 using Eigen::Vector3d;
-constexpr double kIn = 0.0254, kDeg = M_PI / 180.0;
+constexpr double kDeg = M_PI / 180.0;
 
 // A rod link hanging along -z from `pivot`, turning about y.
 LinkDynamics rod_link(int parent, const Vector3d& pivot, double length, double mass, double com_from_pivot) {
