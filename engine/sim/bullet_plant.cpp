@@ -34,6 +34,7 @@ BulletPlant::BulletPlant(const model::Model& model, const pneumatics::PneumaticM
   foot_force_.assign(rd.feet.size(), Eigen::Vector3d::Zero());
   foot_prev_.assign(rd.feet.size(), Eigen::Vector3d::Zero());
   foot_touch_ext_.assign(rd.feet.size(), 0);
+  foot_load_ext_.assign(rd.feet.size(), 0.0);
   com_prev_.assign(n, Eigen::Vector3d::Zero());
   do_reset();
 }
@@ -84,8 +85,8 @@ void BulletPlant::do_read(Sensors& out) {
       js.extensor_pressure = ps_.lines[static_cast<std::size_t>(2 * j + 1)].pressure;
     }
   }
-  const auto touching = feet_touching();
-  const auto force = foot_normal_forces();
+  const auto& touching = feet_touching();
+  const auto& force = foot_normal_forces();
   for (int l = 0; l < out.foot_count(); ++l) {
     out.foot(l).contact = touching[static_cast<std::size_t>(l)] != 0;
     out.foot(l).force = force[static_cast<std::size_t>(l)];
@@ -105,16 +106,12 @@ void BulletPlant::do_write(const Commands& cmd) {
   if (pm_) pneumatics::set_duties(*pm_, ps_, duties_);
 }
 
-std::vector<char> BulletPlant::feet_touching() const {
-  if (o_.foot_ground) return foot_touch_ext_;
-  return world_->contacts().foot_touching;
+const std::vector<char>& BulletPlant::feet_touching() const {
+  return o_.foot_ground ? foot_touch_ext_ : world_->contacts().foot_touching;
 }
 
-std::vector<double> BulletPlant::foot_normal_forces() const {
-  if (!o_.foot_ground) return world_->contacts().foot_normal_force;
-  std::vector<double> f(foot_force_.size());
-  for (std::size_t i = 0; i < f.size(); ++i) f[i] = foot_force_[i].z();
-  return f;
+const std::vector<double>& BulletPlant::foot_normal_forces() const {
+  return o_.foot_ground ? foot_load_ext_ : world_->contacts().foot_normal_force;
 }
 
 Ticks BulletPlant::do_advance(Ticks n) {
@@ -136,6 +133,7 @@ Ticks BulletPlant::do_advance(Ticks n) {
         bool touching = false;
         foot_force_[f] = o_.foot_ground(static_cast<int>(f), p, v, touching);
         foot_touch_ext_[f] = touching;
+        foot_load_ext_[f] = foot_force_[f].z();
         foot_prev_[f] = p;
       }
     }
@@ -152,7 +150,8 @@ Ticks BulletPlant::do_advance(Ticks n) {
 }
 
 void BulletPlant::track_contacts(double t) {
-  std::vector<char> on(part_on_.size(), 0);
+  auto& on = part_now_;
+  on.assign(part_on_.size(), 0);
   for (const auto& p : world_->contacts().parts) on[static_cast<std::size_t>(p.link + 1)] = 1;
   for (std::size_t i = 0; i < on.size(); ++i) {
     if (on[i] == part_on_[i]) continue;

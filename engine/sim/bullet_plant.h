@@ -75,8 +75,8 @@ class BulletPlant : public Plant {
   const std::vector<ContactEvent>& contact_events() const { return events_; }
   double air_used_kg() const { return air_used_; }
   std::span<const double> joint_torques() const { return tau_; }  // last step's total [N m]
-  std::vector<char> feet_touching() const;
-  std::vector<double> foot_normal_forces() const;
+  const std::vector<char>& feet_touching() const;
+  const std::vector<double>& foot_normal_forces() const;  // [N] per leg
 
  protected:
   void do_read(Sensors& out) override;
@@ -96,8 +96,9 @@ class BulletPlant : public Plant {
   std::vector<double> q_, qdot_, tau_, tau_pneu_, torque_cmd_, duties_;
   std::vector<char> torque_mode_;
   std::vector<Eigen::Vector3d> foot_force_, foot_prev_;
-  std::vector<char> foot_touch_ext_;
-  std::vector<char> part_on_;  // per link + 1 (index 0: the body)
+  std::vector<char> foot_touch_ext_;  // the external ground model's readings
+  std::vector<double> foot_load_ext_;
+  std::vector<char> part_on_, part_now_;  // per link + 1 (index 0: the body): last step, this step
   std::vector<ContactEvent> events_;
   double air_used_ = 0;
   double last_read_ = 0;

@@ -66,7 +66,7 @@ std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, co
   auto rig = std::unique_ptr<BulletRig>(new BulletRig{
       sim::robot_dynamics(model, &loaded.sources), scenario_pneumatics(loaded, model, true),
       sim::Terrain::from_config(d.terrain, path_from_key(loaded, "dynamics.terrain.file", ".").parent_path(), source_of(loaded, "dynamics.terrain")),
-      nullptr, {}, nullptr, 0.0, {}, {}});
+      nullptr, {}, {}, nullptr, 0.0, {}, {}});
   BulletRig* r = rig.get();
   sim::BulletPlantOptions o;
   o.world = world_options(d);
@@ -92,7 +92,6 @@ std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, co
     o.sensor_filter = [r](sim::Sensors& sensors, double dt) { r->sensors->apply(sensors, dt); };
     o.sensor_reset = [r] { r->sensors->reset(); };
   }
-  std::vector<sim::GroundPiece> ground;
   for (const auto& p : r->terrain.bullet_pieces()) {
     sim::GroundPiece g;
     g.shape = p.shape;
@@ -100,9 +99,9 @@ std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, co
     const btQuaternion q = p.transform.getRotation();
     g.pose.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
     g.pose.translation() = Eigen::Vector3d(t.x(), t.y(), t.z());
-    ground.push_back(g);
+    r->ground.push_back(g);
   }
-  r->plant = std::make_unique<sim::BulletPlant>(model, &r->pneumatics, r->dynamics, std::move(o), ground,
+  r->plant = std::make_unique<sim::BulletPlant>(model, &r->pneumatics, r->dynamics, std::move(o), r->ground,
                                                 sim::Clock::from_period(d.physics_step.si));
   return rig;
 }

@@ -23,6 +23,7 @@ struct BulletRig {
   sim::Terrain terrain;
   std::unique_ptr<sim::SensorModel> sensors;
   std::vector<sim::FootContactState> foot_state;
+  std::vector<sim::GroundPiece> ground;  // the terrain's Bullet shapes as the world takes them
   std::unique_ptr<sim::BulletPlant> plant;
   // Set by place_rig:
   double ground_height = 0;    // body origin height when the feet just touch [m above the ground]

@@ -117,13 +117,12 @@ bool run_walking(TaskContext& ctx) {
     }
     setup.joint_control = control::make_controller(jc, s.pneumatics.tensioning_reflex, rig->pneumatics, &loaded.sources);
   }
-  if (!s.walking.initial.pose.empty()) {
-    setup.hold_pose = holds_pose(s);
-    setup.hold_q = pose_angles(loaded, model);
-  }
+  const std::vector<double> pose = s.walking.initial.pose.empty() ? std::vector<double>{} : pose_angles(loaded, model);
+  setup.hold_pose = holds_pose(s);
+  setup.hold_q = pose;
   control::WalkingController controller(std::move(setup), *plant);
-  std::vector<double> q0 = s.walking.initial.pose.empty() ? std::vector<double>(controller.joint_targets().begin(), controller.joint_targets().end())
-                                                          : pose_angles(loaded, model);
+  const std::vector<double> q0 =
+      pose.empty() ? std::vector<double>(controller.joint_targets().begin(), controller.joint_targets().end()) : pose;
   double standing = 0;
   if (bullet) {
     place_rig(*rig, loaded, model, q0);

@@ -92,14 +92,7 @@ void BM_RigidOnlyBullet(benchmark::State& state) {
     tasks::place_rig(*rig, loaded, model, q0);
     sim::BulletWorldOptions o;
     o.foot_radius = loaded.scenario.dynamics.feet.active().radius.si;
-    std::vector<sim::GroundPiece> ground;
-    for (const auto& p : rig->terrain.bullet_pieces()) {
-      sim::GroundPiece g;
-      g.shape = p.shape;
-      g.pose.translation() = Eigen::Vector3d(p.transform.getOrigin().x(), p.transform.getOrigin().y(), p.transform.getOrigin().z());
-      ground.push_back(g);
-    }
-    sim::BulletWorld world(rig->dynamics, o, ground);
+    sim::BulletWorld world(rig->dynamics, o, rig->ground);
     world.set_state(rig->plant->world().body_pose(), q0);
     std::vector<double> tau(q0.size());
     state.ResumeTiming();
