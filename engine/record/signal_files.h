@@ -16,7 +16,8 @@ namespace blaberus::record {
 struct SignalFiles {
   bool csv = true;               // signals.csv
   bool hdf5 = false;             // signals.h5
-  std::size_t queue_rows = 4096;  // ring size; a full ring blocks the loop, never drops
+  std::size_t queue_rows = 4096;  // ring size
+  RingFull when_full = RingFull::Block;  // Drop for a real-time loop (the count is in the writer's stats)
 };
 
 // Throws std::invalid_argument when neither format is chosen.

@@ -12,8 +12,10 @@ namespace {
 constexpr std::uint64_t kReleaseEvery = 64;
 }  // namespace
 
-WriterThread::WriterThread(std::vector<std::unique_ptr<RowWriter>> writers, std::size_t capacity_rows)
-    : writers_(std::move(writers)), capacity_(capacity_rows) {
+std::string_view to_string(RingFull r) { return r == RingFull::Drop ? "drop" : "block"; }
+
+WriterThread::WriterThread(std::vector<std::unique_ptr<RowWriter>> writers, std::size_t capacity_rows, RingFull when_full)
+    : writers_(std::move(writers)), capacity_(capacity_rows), when_full_(when_full) {
   if (capacity_ == 0) throw std::invalid_argument("WriterThread: capacity must be at least 1 row");
   for (const auto& w : writers_)
     if (!w) throw std::invalid_argument("WriterThread: null writer");
@@ -58,6 +60,10 @@ void WriterThread::write(const RowView& row) {
   {
     std::unique_lock lock(mutex_);
     if (failure_) rethrow_failure();
+    if (head_ - tail_ == capacity_ && when_full_ == RingFull::Drop) {
+      ++stats_.dropped;
+      return;
+    }
     if (head_ - tail_ == capacity_) {
       ++stats_.blocked;
       not_full_.wait(lock, [this] { return head_ - tail_ < capacity_ || failure_; });

@@ -115,6 +115,31 @@ TEST(RecordWriterThread, FullQueueBlocksTheProducerInsteadOfDroppingRows) {
   EXPECT_EQ(wt.stats().max_queued, 4u);
 }
 
+TEST(RecordWriterThread, WithTheDropPolicyAFullQueueDropsAndCountsRowsWithoutWaiting) {
+  std::promise<void> release;
+  auto owned = std::make_unique<TestWriter>();
+  TestWriter& inner = *owned;
+  inner.gate = release.get_future().share();
+  WriterThread wt(one(std::move(owned)), 4, RingFull::Drop);
+  wt.open(kTwo);
+  // The writer is stuck on its first row: the producer must never wait (it runs on this thread,
+  // so a wait would hang the test), and what does not fit is counted.
+  for (int i = 0; i < 20; ++i) {
+    const double v[2] = {double(i), double(i)};
+    wt.write(RowView{i, double(i), v});
+  }
+  const auto full = wt.stats();
+  EXPECT_EQ(full.blocked, 0u);
+  // At most the ring's 4 rows (plus the one the thread may have taken out) were kept.
+  EXPECT_GE(full.dropped, 15u);
+  EXPECT_LE(full.dropped, 16u);
+  release.set_value();
+  wt.close();
+  EXPECT_EQ(inner.rows.size() + wt.stats().dropped, 20u);  // every row written or counted
+  for (std::size_t k = 1; k < inner.rows.size(); ++k) EXPECT_LT(inner.rows[k - 1].tick, inner.rows[k].tick);
+  EXPECT_EQ(to_string(RingFull::Drop), "drop");
+}
+
 TEST(RecordWriterThread, WriterFailureReachesTheProducerAsRunError) {
   auto owned = std::make_unique<TestWriter>();
   TestWriter& inner = *owned;
