@@ -63,6 +63,29 @@ void update_chamber(Chamber& c, double v_new, double dm, double t_in, double n) 
   c.p = std::max(c.p, 1.0);
 }
 
+ChamberFlow step_chamber(Chamber& c, double v_new, const std::array<double, 2>& open, double supply, const ChamberGas& gas, double dt) {
+  const double n = gas.polytropic_exponent, T = gas.temperature;
+  // Pressure after the volume change alone (closed chamber: p V^n constant).
+  const double p_vol = v_new == c.v ? c.p : c.p * std::pow(c.v / v_new, n);
+  const double tc = c.m > 0.0 ? c.p * c.v / (c.m * kR) : T;
+  ChamberFlow f;
+  if (open[0] > 0.0) {
+    f.in = open[0] * mass_flow(gas.flow, supply, T, p_vol, tc) * dt;
+    // An explicit step must not carry the chamber past the supply pressure (or back).
+    const double eq = (supply - p_vol) * v_new / (n * kR * T);
+    f.in = eq >= 0.0 ? std::min(f.in, eq) : std::max(f.in, eq);
+  }
+  if (open[1] > 0.0) {
+    f.out = open[1] * mass_flow(gas.flow, p_vol, tc, gas.atmosphere, T) * dt;
+    const double eq = (p_vol - gas.atmosphere) * c.m / (n * p_vol);
+    f.out = eq >= 0.0 ? std::min(f.out, eq) : std::max(f.out, eq);
+  }
+  c.p = p_vol;
+  c.v = v_new;
+  update_chamber(c, v_new, f.in - f.out, T, n);
+  return f;
+}
+
 PneumaticState initial_state(const PneumaticModel& pm, std::span<const double> q, std::span<const double> gauge_pressures) {
   PneumaticState s;
   s.lines.resize(pm.lines.size());
@@ -143,29 +166,14 @@ void step(const PneumaticModel& pm, const PneumaticOptions& opt, PneumaticState&
       open_out = effective_duty(l.duty[1], pm.timing);
     }
     const double v_new = line_geometry(pm, pm.lines[i], q.data(), s.contraction.data(), s.lever.data(), mi, si);
-    // Pressure after the volume change alone (closed chamber: p V^n constant).
-    const double p_vol = v_new == l.volume ? l.pressure : l.pressure * std::pow(l.volume / v_new, n);
-    const double tc = l.mass > 0.0 ? l.pressure * l.volume / (l.mass * kR) : T;
-    double dm_in = 0.0, dm_out = 0.0;
-    if (open_in > 0.0) {
-      dm_in = open_in * mass_flow(pm.flow, ps, T, p_vol, tc) * dt;
-      // An explicit step must not carry the chamber past the supply pressure (or back).
-      const double eq = (ps - p_vol) * v_new / (n * kR * T);
-      dm_in = eq >= 0.0 ? std::min(dm_in, eq) : std::max(dm_in, eq);
-    }
-    if (open_out > 0.0) {
-      dm_out = open_out * mass_flow(pm.flow, p_vol, tc, pm.atmosphere, T) * dt;
-      const double eq = (p_vol - pm.atmosphere) * l.mass / (n * p_vol);
-      dm_out = eq >= 0.0 ? std::min(dm_out, eq) : std::max(dm_out, eq);
-    }
-    Chamber c{p_vol, l.mass, v_new};
-    update_chamber(c, v_new, dm_in - dm_out, T, n);
+    Chamber c{l.pressure, l.mass, l.volume};
+    const ChamberFlow f = step_chamber(c, v_new, {open_in, open_out}, ps, {pm.flow, T, pm.atmosphere, n}, dt);
     l.pressure = c.p;
     l.mass = c.m;
     l.volume = c.v;
-    l.flow[0] = dm_in / dt;
-    l.flow[1] = dm_out / dt;
-    drawn += dm_in;
+    l.flow[0] = f.in / dt;
+    l.flow[1] = f.out / dt;
+    drawn += f.in;
   }
   if (finite) {
     // The manifold (isothermal): the regulator refills it through its conductance.

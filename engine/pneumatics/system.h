@@ -8,6 +8,7 @@
 //   advance(pm, opt, s, q, qdot, physics_dt, tau);         // per physics step; tau = mean torque
 //
 // Model / state split: PneumaticModel is never changed; everything that changes is here.
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -80,5 +81,20 @@ struct Chamber {
   double p = 0, m = 0, v = 0;
 };
 void update_chamber(Chamber& c, double v_new, double dm, double t_in, double n);
+
+// One substep of a chamber between the supply and the atmosphere: the volume change to v_new,
+// then the air through the open fractions of its inlet and outlet (`open`: inlet, outlet in
+// [0, 1]); an explicit step never carries it past the supply pressure or below atmospheric.
+// Every pressure line takes this step, and so does the actuator rig's single muscle.
+struct ChamberGas {
+  FlowLaw flow;
+  double temperature = 293.15;   // [K] of the supply air
+  double atmosphere = 101325.0;  // [Pa, absolute]
+  double polytropic_exponent = 1.2;
+};
+struct ChamberFlow {
+  double in = 0, out = 0;  // [kg] through the inlet and the outlet over the substep
+};
+ChamberFlow step_chamber(Chamber& c, double v_new, const std::array<double, 2>& open, double supply, const ChamberGas& gas, double dt);
 
 }  // namespace blaberus::pneumatics
