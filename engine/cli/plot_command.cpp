@@ -56,7 +56,7 @@ void run_plot(const PlotArgs& a) {
 void add_plot_command(CLI::App& app) {
   auto args = std::make_shared<PlotArgs>();
   auto* c = app.add_subcommand("plot", "Draw recorded signals of a finished run (signals.csv or signals.h5).\n"
-                                       "Example: blaberus plot output/walk-20261213T101500Z-3fa2c1 --signal 'leg.RF.*.q'");
+                                       "Example: blaberus plot output/walk-20261213T101500Z-3fa2c1 --signal 'joint.RF.*.q'");
   c->add_option("run", args->run, "run folder")->required()->check(CLI::ExistingDirectory);
   c->add_option("--signal", args->signals, "signal name or glob (* within a name part, ** across parts); repeatable")->required();
   c->add_option("-o,--out", args->out, "output file stem (default: RUN/figures/plot_<first pattern>)");

@@ -95,4 +95,17 @@ nlohmann::json robot_schema() {
 
 nlohmann::json resolved_json(const Scenario& s) { return dump_value(s); }
 
+SourceLoc source_of(const LoadedScenario& loaded, const std::string& key) {
+  const SourceLoc loc = nearest_source(loaded.sources, key);
+  return loc.file.empty() ? SourceLoc{loaded.file.string(), 0, 0} : loc;
+}
+
+std::filesystem::path path_from_key(const LoadedScenario& loaded, const std::string& key, const std::string& value) {
+  const std::filesystem::path p(value);
+  if (p.is_absolute()) return p;
+  const SourceLoc loc = source_of(loaded, key);
+  const std::filesystem::path base = loc.line > 0 && !loc.file.empty() ? std::filesystem::path(loc.file) : loaded.file;
+  return base.parent_path() / p;
+}
+
 }  // namespace blaberus::dsl

@@ -149,6 +149,13 @@ struct LoadedScenario {
 // Loads, resolves and types a scenario; every problem of the file in one InputError.
 LoadedScenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
 
+// Where `key` (or the nearest enclosing key written in a file) was written, for error messages;
+// the scenario file if none was.
+SourceLoc source_of(const LoadedScenario& loaded, const std::string& key);
+
+// A path written at `key`, taken relative to the file that wrote it (an absolute path as it is).
+std::filesystem::path path_from_key(const LoadedScenario& loaded, const std::string& key, const std::string& value);
+
 // Types an already resolved tree (used for robot files given directly, e.g. `blaberus fk --robot`).
 RobotConfig load_robot(const std::filesystem::path& file, const std::vector<Override>& overrides = {},
                        SourceMap* sources = nullptr);

@@ -9,6 +9,7 @@
 #include "common/errors.h"
 #include "common/text.h"
 #include "dsl/tree.h"
+#include "record/signal_scheme.h"
 
 namespace blaberus::render {
 
@@ -26,67 +27,17 @@ RobotPose rom_mid_pose(const model::Model& m) {
   return p;
 }
 
-RobotPose pose_from_config(const model::Model& m, const dsl::PoseConfig& c, const dsl::SourceMap& sources, const std::string& file) {
+RobotPose from_model_pose(const model::Model& m, const model::Pose& pose) {
   RobotPose p = zero_pose(m);
-  std::vector<Diagnostic> diags;
-  auto loc = [&](const std::string& key) {
-    auto it = sources.find(key);
-    return it != sources.end() ? it->second : SourceLoc{file, 0, 0};
-  };
-  // Leg types first, then single legs, so "RF" refines "front" whatever the file order.
-  for (int pass = 0; pass < 2; ++pass) {
-    for (const auto& entry : c.legs) {
-      const std::string& name = entry.first;
-      const auto& joints = entry.second;
-      std::vector<std::size_t> targets;
-      for (std::size_t l = 0; l < m.legs.size(); ++l)
-        if ((pass == 0 && m.legs[l].type == name) || (pass == 1 && m.legs[l].name == name)) targets.push_back(l);
-      const bool is_type = std::any_of(m.legs.begin(), m.legs.end(), [&](const auto& leg) { return leg.type == name; });
-      if (targets.empty()) {
-        if (pass == 1 && !is_type) {
-          std::vector<std::string> known;
-          for (const auto& leg : m.legs) known.push_back(leg.name);
-          for (const auto& leg : m.legs)
-            if (std::find(known.begin(), known.end(), leg.type) == known.end()) known.push_back(leg.type);
-          const std::string near = closest_match(name, known);
-          diags.push_back({loc("legs." + name), "legs." + name, "no leg or leg type '" + name + "'",
-                           near.empty() ? "legs are RF, RM, RR, LF, LM, LR; types front, middle, rear" : "did you mean '" + near + "'?"});
-        }
-        continue;
-      }
-      for (const auto& [joint, angle] : joints) {
-        for (auto l : targets) {
-          const int j = m.legs[l].joint_index(joint);
-          if (j < 0) {
-            const std::string key = "legs." + name + "." + joint;
-            if (l == targets.front())
-              diags.push_back({loc(key), key, "leg " + m.legs[l].name + " has no joint '" + joint + "'",
-                               "its joints: " + fmt::format("{}", fmt::join(m.legs[l].joints, ", "))});
-            continue;
-          }
-          // A leg type's angles are the right leg's; the left one takes them by the sign rule.
-          const double sign = pass == 0 ? m.legs[l].mirror_sign[static_cast<std::size_t>(j)] : 1.0;
-          p.q[l][static_cast<std::size_t>(j)] = sign * angle.si;
-        }
-      }
-    }
-  }
-  if (!diags.empty()) throw InputError(std::move(diags));
-  if (c.body_height) {
+  p.q = pose.q;
+  if (pose.body_height) {
     p.rest_on_ground = false;
-    p.body.translation() = Eigen::Vector3d(0, 0, c.body_height->si);
+    p.body.translation() = Eigen::Vector3d(0, 0, *pose.body_height);
   }
   return p;
 }
 
-RobotPose load_pose(const model::Model& m, const std::filesystem::path& file) {
-  const dsl::Node tree = dsl::parse_yaml_file(file);
-  dsl::ParseContext ctx;
-  dsl::PoseConfig c;
-  dsl::read_value(tree, c, "", ctx, {});
-  if (!ctx.diags.empty()) throw InputError(std::move(ctx.diags));
-  return pose_from_config(m, c, ctx.sources, file.string());
-}
+RobotPose load_pose(const model::Model& m, const std::filesystem::path& file) { return from_model_pose(m, model::load_pose(m, file)); }
 
 namespace {
 
@@ -129,7 +80,7 @@ Timeline recorded_timeline(const model::Model& m, const record::SignalTable& sig
   for (const auto& leg : m.legs) {
     auto& legq = rec->q.emplace_back();
     for (const auto& j : leg.joints) {
-      const auto* c = signals.find("leg." + leg.name + "." + j + ".q");
+      const auto* c = signals.find(record::joint_signal(leg.name + "." + j, "q"));
       if (c) {
         if (c->unit != "rad")
           throw InputError(SourceLoc{signals.source().string(), 0, 0}, c->name,
@@ -140,16 +91,15 @@ Timeline recorded_timeline(const model::Model& m, const record::SignalTable& sig
         legq.emplace_back(std::nullopt);
       }
     }
-    const auto* c = signals.find("leg." + leg.name + ".contact");
+    const auto* c = signals.find(record::leg_signal(leg.name, "contact"));
     rec->contact.push_back(c ? std::optional<Track>(track(signals, *c)) : std::nullopt);
   }
-  const char* body_names[] = {"body.x", "body.y", "body.z", "body.roll", "body.pitch", "body.yaw"};
   for (std::size_t i = 0; i < 6; ++i)
-    if (const auto* c = signals.find(body_names[i])) rec->body[i] = track(signals, *c);
+    if (const auto* c = signals.find(record::kBodySignals[i])) rec->body[i] = track(signals, *c);
   if (found == 0)
     throw InputError(SourceLoc{signals.source().string(), 0, 0}, "",
                      "the run records no joint angles, so there is nothing to draw",
-                     "a run that can be re-rendered records leg.<LEG>.<joint>.q in rad (e.g. leg.RF.cf.q)");
+                     "a run that can be re-rendered records joint.<LEG>.<joint>.q in rad (e.g. joint.RF.cf.q)");
   Timeline tl;
   tl.start = signals.rows() ? signals.time().front() : 0.0;
   tl.end = signals.rows() ? signals.time().back() : 0.0;

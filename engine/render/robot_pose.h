@@ -9,6 +9,7 @@
 
 #include "dsl/render_config.h"
 #include "model/model.h"
+#include "model/pose.h"
 #include "record/signal_table.h"
 
 namespace blaberus::render {
@@ -26,10 +27,10 @@ RobotPose zero_pose(const model::Model& m);
 // Every joint at the middle of its range in the model's active ROM set.
 RobotPose rom_mid_pose(const model::Model& m);
 
-// A pose file (dsl::PoseConfig); unknown legs, leg types or joints are InputErrors naming the file.
+// A pose file (read by model::load_pose) as a drawing: resting on the ground unless the file
+// gives a body height.
 RobotPose load_pose(const model::Model& m, const std::filesystem::path& file);
-RobotPose pose_from_config(const model::Model& m, const dsl::PoseConfig& c, const dsl::SourceMap& sources,
-                           const std::string& file);
+RobotPose from_model_pose(const model::Model& m, const model::Pose& pose);
 
 // Poses at any time of a motion: what a task hands the renderer.
 struct Timeline {
@@ -37,8 +38,8 @@ struct Timeline {
   std::function<RobotPose(double)> pose;
 };
 
-// A finished run's motion from its recorded signals (names documented in the README):
-//   leg.<LEG>.<joint>.q [rad]  joint angles; a joint that is not recorded stays at 0
+// A finished run's motion from its recorded signals (record/signal_scheme.h, the README's table):
+//   joint.<LEG>.<joint>.q [rad]  joint angles; a joint that is not recorded stays at 0
 //   body.x, body.y, body.z [m], body.roll, body.pitch, body.yaw [rad]  body pose (optional;
 //                              without body.z the robot rests on the ground)
 //   leg.<LEG>.contact [1]     foot contact, > 0.5 means on the ground (optional)

@@ -60,23 +60,11 @@ cmp -s "$tmp/meshes3/front_coxa_I.stl" meshes/robot3/front_coxa_I.stl || fail "m
 check_urdf "$tmp/robot5.urdf" >"$tmp/check.txt" || fail "check_urdf rejected the export: $(cat "$tmp/check.txt")"
 grep -q "root Link: base_link has 6 child(ren)" "$tmp/check.txt" || fail "URDF tree: $(cat "$tmp/check.txt")"
 
-# A finished run re-rendered from its recorded signals (a synthetic run folder: no task records
-# joint angles yet). Without --robot the manifest's scenario file gives the robot.
-run="$tmp/run"; mkdir -p "$run"
-python3 - "$run" <<'PY'
-import json, math, sys
-d = sys.argv[1]
-json.dump({"run": "synthetic", "status": "complete", "scenario_file": "scenarios/workspace_front.yaml", "overrides": [], "rom_set": "design"},
-          open(d + "/manifest.json", "w"))
-cols = ["leg.RF.gamma.q", "leg.RF.beta.q", "leg.RF.alpha.q", "leg.RF.cf.q", "leg.RF.ft.q", "leg.RF.contact"]
-with open(d + "/signals.csv", "w") as f:
-    f.write("time [s]," + ",".join(c + (" [1]" if c.endswith("contact") else " [rad]") for c in cols) + "\n")
-    for i in range(21):
-        t = i * 0.1
-        a = t / 2.0
-        q = [math.radians(-52.16 + 40 * a), math.radians(-70 + 70 * a), math.radians(45 + 20 * a), math.radians(50 * a), math.radians(-30 + 60 * a)]
-        f.write(",".join(f"{v:.9g}" for v in [t] + q + [1 if t < 1 else 0]) + "\n")
-PY
+# A finished run re-rendered from its recorded signals: a run of a shipped scenario. Without
+# --robot the manifest's scenario file gives the robot.
+run="$tmp/run"
+"$exe" run scenarios/air_walking_tripod.yaml --set walking.duration=1.5s --set walking.settle=0.5s --set 'render.at=[]' \
+  --out "$run" --quiet
 "$exe" render "$run" --at 1.2s --view side --width 200 --height 150 >/dev/null
 [ "$(png_size "$run/snapshots/render_side_1.200s.png")" = "200 150" ] || fail "run re-render missing"
 "$exe" render "$run" --at 0.5s --view iso --robot scenarios/robots/robot5.yaml -o "$tmp/run_iso.png" --width 200 --height 150 >/dev/null

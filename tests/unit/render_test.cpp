@@ -328,7 +328,7 @@ TEST(Pose, RecordedRunIsInterpolated) {
   const auto& m = robot().model;
   const auto dir = test::fresh_temp_dir("recorded");
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "signals.csv") << "time [s],leg.RF.cf.q [rad],leg.RF.contact [1],body.z [m]\n0,0.1,1,0.2\n1,0.3,0,0.2\n";
+  std::ofstream(dir / "signals.csv") << "time [s],joint.RF.cf.q [rad],leg.RF.contact [1],body.z [m]\n0,0.1,1,0.2\n1,0.3,0,0.2\n";
   const auto tl = render::recorded_timeline(m, record::SignalTable::read(dir / "signals.csv"));
   EXPECT_EQ(tl.end, 1.0);
   const auto p = tl.pose(0.5);
