@@ -23,9 +23,15 @@ blaberus_module(mesh DEPS blaberus_kinematics assimp::assimp PkgConfig::BULLET)
 blaberus_module(render DEPS blaberus_mesh blaberus_record PkgConfig::OSMESA PkgConfig::CAIRO PNG::PNG)
 blaberus_module(urdf DEPS blaberus_mesh)
 blaberus_module(pneumatics DEPS blaberus_model)
-blaberus_module(sim DEPS blaberus_kinematics blaberus_pneumatics PkgConfig::BULLET)
-blaberus_module(control DEPS blaberus_pneumatics blaberus_gait blaberus_sim)
-blaberus_module(tasks DEPS blaberus_kinematics blaberus_ik blaberus_gait blaberus_record blaberus_plot blaberus_sim blaberus_render blaberus_control)
+# The seam between control and the world, and the controllers: neither links Bullet (a test
+# builds an executable from them alone, tests/seam/).
+blaberus_module(seam DEPS blaberus_model)
+blaberus_module(control DEPS blaberus_seam blaberus_pneumatics blaberus_gait)
+blaberus_module(sim DEPS blaberus_seam blaberus_kinematics blaberus_pneumatics PkgConfig::BULLET)
+blaberus_module(analysis DEPS blaberus_seam blaberus_gait blaberus_record)
+blaberus_module(assemble DEPS blaberus_sim blaberus_control blaberus_record blaberus_ik)
+blaberus_module(tasks DEPS blaberus_assemble blaberus_analysis blaberus_kinematics blaberus_ik blaberus_gait blaberus_record blaberus_plot
+                blaberus_render blaberus_control)
 
 add_library(blaberus_engine INTERFACE)
 target_link_libraries(blaberus_engine INTERFACE blaberus_tasks blaberus_urdf)

@@ -23,6 +23,27 @@ foreach(script ${cli_tests})
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:blaberus> ${PROJECT_SOURCE_DIR})
 endforeach()
 
+# The seam and the controllers link without Bullet: this executable is built from blaberus_control
+# alone (with the seam, pneumatics, gait, IK, model and DSL libraries it depends on) and drives
+# the walking controller on a mock plant; links_without_bullet.sh reads its symbols and needs.
+add_executable(seam_without_bullet_test seam/walking_controller_without_bullet_test.cpp)
+target_include_directories(seam_without_bullet_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/unit")
+target_link_libraries(seam_without_bullet_test PRIVATE blaberus_control GTest::gtest_main blaberus_warnings)
+target_compile_definitions(seam_without_bullet_test PRIVATE BLABERUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BLABERUS_CLI="")
+gtest_discover_tests(seam_without_bullet_test WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" DISCOVERY_TIMEOUT 60)
+add_test(NAME seam.links_without_bullet
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/seam/links_without_bullet.sh $<TARGET_FILE:seam_without_bullet_test> $<TARGET_FILE:blaberus>)
+
+# Behaviour golden files: shipped scenarios (shortened) against their metrics and column hashes
+# recorded from an earlier commit under the test preset (tests/golden/behaviour.py says how to
+# record them again).
+file(GLOB golden_cases CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/golden/behaviour/*.json")
+foreach(golden ${golden_cases})
+  get_filename_component(name ${golden} NAME_WE)
+  add_test(NAME golden.${name} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/golden/behaviour.py check --cli $<TARGET_FILE:blaberus> ${golden})
+  set_tests_properties(golden.${name} PROPERTIES LABELS golden)
+endforeach()
+
 if(BLABERUS_FUZZ AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt")
   add_subdirectory(fuzz)
 endif()

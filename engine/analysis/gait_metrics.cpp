@@ -1,13 +1,13 @@
-#include "gait/metrics.h"
+#include "analysis/gait_metrics.h"
 
 #include <cmath>
 #include <numbers>
 
-namespace blaberus::gait {
+namespace blaberus::analysis {
 
 double tripod_phase(int leg) { return (leg == 0 || leg == 2 || leg == 4) ? 0.0 : 0.5; }
 
-std::vector<double> liftoffs(const std::vector<GaitEvent>& events, int leg) {
+std::vector<double> liftoffs(const std::vector<gait::GaitEvent>& events, int leg) {
   std::vector<double> out;
   for (const auto& e : events)
     if (e.leg == leg && e.liftoff) out.push_back(e.t);
@@ -22,7 +22,7 @@ double wrap_error(double phase, double ideal) {
 }
 }  // namespace
 
-GaitMetrics gait_metrics(const std::vector<GaitEvent>& events, int legs, double threshold, double end_time) {
+GaitMetrics gait_metrics(const std::vector<gait::GaitEvent>& events, int legs, double threshold, double end_time) {
   GaitMetrics m;
   m.legs.resize(static_cast<std::size_t>(legs));
   const std::vector<double> rf = liftoffs(events, 0);
@@ -43,7 +43,7 @@ GaitMetrics gait_metrics(const std::vector<GaitEvent>& events, int legs, double 
     // Stance: touch-down to the next lift-off; its length in x.
     double st = 0, len = 0;
     int ns = 0;
-    const GaitEvent* down = nullptr;
+    const gait::GaitEvent* down = nullptr;
     for (const auto& e : events) {
       if (e.leg != l) continue;
       if (!e.liftoff) down = &e;
@@ -104,4 +104,4 @@ GaitMetrics gait_metrics(const std::vector<GaitEvent>& events, int legs, double 
   return m;
 }
 
-}  // namespace blaberus::gait
+}  // namespace blaberus::analysis

@@ -9,7 +9,7 @@
 
 #include "gait/generator.h"
 
-namespace blaberus::gait {
+namespace blaberus::analysis {
 
 struct LegMetrics {
   double period = 0;          // [s] mean time between lift-offs (second half of the run)
@@ -32,9 +32,9 @@ struct GaitMetrics {
 // Ideal lift-off phase of a leg relative to RF in an alternating tripod.
 double tripod_phase(int leg);
 
-GaitMetrics gait_metrics(const std::vector<GaitEvent>& events, int legs, double threshold, double end_time);
+GaitMetrics gait_metrics(const std::vector<gait::GaitEvent>& events, int legs, double threshold, double end_time);
 
 // Lift-off times of one leg.
-std::vector<double> liftoffs(const std::vector<GaitEvent>& events, int leg);
+std::vector<double> liftoffs(const std::vector<gait::GaitEvent>& events, int leg);
 
-}  // namespace blaberus::gait
+}  // namespace blaberus::analysis

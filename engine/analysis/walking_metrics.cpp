@@ -1,6 +1,6 @@
 // Chapter 6 metrics of a walking trace. Every section checks its own inputs and says why it is
 // null instead of throwing: a dynamics run that fell or stopped early still gets a report.
-#include "tasks/walking_metrics.h"
+#include "analysis/walking_metrics.h"
 
 #include <fmt/format.h>
 
@@ -10,7 +10,7 @@
 #include <map>
 #include <numbers>
 
-namespace blaberus::tasks {
+namespace blaberus::analysis {
 namespace {
 
 using json = nlohmann::json;
@@ -368,4 +368,4 @@ std::vector<record::Metric> walking_report_metrics(const json& m) {
   return out;
 }
 
-}  // namespace blaberus::tasks
+}  // namespace blaberus::analysis

@@ -1,24 +1,21 @@
 #pragma once
 // The seed's chapter 6 performance metrics of a walking run (joint angle and foot position
 // errors, forward velocity, body bounce and rotation, falls, segment contacts, air, speed of the
-// simulation) and its chapter 7 figures, as pure functions of a recorded WalkingTrace.
+// simulation), as pure functions of a recorded WalkingTrace (the figures: tasks/walking_figures.h).
 //
 // The window: samples with t >= settle, cut to the largest whole number of cycle_period that
 // fits (the end is interpolated between samples); cycle_period 0 takes the whole window.
 // Joint and foot errors use every sample of that window; the fall check uses the whole run.
 // Errors are actual - desired. NaN samples are skipped and counted; a metric that cannot be
 // computed (no data, fewer than one cycle, zero reference height) is null with a "reason".
-#include <filesystem>
-#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "plot/figure.h"
+#include "analysis/walking_trace.h"
 #include "record/report.h"
-#include "tasks/walking_trace.h"
 
-namespace blaberus::tasks {
+namespace blaberus::analysis {
 
 // Fall thresholds: the body's COM below this fraction of the standing height, or |roll| or
 // |pitch| above this angle.
@@ -33,14 +30,4 @@ nlohmann::json walking_metrics(const WalkingTrace& trace);
 // beside forward velocity and bounce (for RunFolder::write_metrics and the report table).
 std::vector<record::Metric> walking_report_metrics(const nlohmann::json& metrics);
 
-// Writes into dir (created if missing), each in the given formats:
-//   joint_angles_<leg>  desired vs actual angle of each joint of `leg`, one panel each (figs. 62/63/66/67)
-//   foot_paths          desired vs actual foot x-z of the right legs, BC frame, equal aspect (figs. 64/68)
-//   body_bounce         body COM height, then roll/pitch/yaw, against time (figs. 65/69)
-//   footfall            commanded swing bars from `stance`, foot-off-ground bars from `foot_contact` if recorded
-// A figure whose data the trace lacks is not written. Throws InputError for a leg the trace
-// does not name, RunError when a file cannot be written.
-void write_walking_figures(const WalkingTrace& trace, const std::filesystem::path& dir,
-                           const plot::Formats& formats, const std::string& leg = "RF");
-
-}  // namespace blaberus::tasks
+}  // namespace blaberus::analysis

@@ -1,20 +1,19 @@
 #pragma once
 // What a walking run records for the seed's chapter 6 metrics and chapter 7 figures: desired
 // and actual joint angles and foot positions, the commanded and actual footfalls, the body's
-// motion, segment contacts and the air drawn. A dynamics run fills it; walking_metrics.h reads it.
+// motion, segment contacts and the air drawn. Built from a run's recorded signals
+// (walking_trace_from_signals); walking_metrics.h reads it.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
-namespace blaberus::tasks {
+#include "record/memory_sink.h"
+#include "seam/contact_event.h"
+#include "seam/plant_layout.h"
 
-// A segment other than the foot touching the ground (or leaving it: start = false).
-struct ContactEvent {
-  double t = 0;      // [s]
-  int leg = -1;      // index into WalkingTrace::leg_names; -1 for the body
-  std::string part;  // "coxa_I", "coxa_II", "femur", "tibia", "body"
-  bool start = true;
-};
+namespace blaberus::analysis {
+
+using seam::ContactEvent;
 
 struct WalkingTrace {
   std::vector<std::string> leg_names;    // "RF","RM","RR","LF","LM","LR"
@@ -36,4 +35,12 @@ struct WalkingTrace {
   double settle = 0;        // [s] metrics ignore samples before this
 };
 
-}  // namespace blaberus::tasks
+// The signals of the README's scheme (record/signal_scheme.h) as a trace: joint angles and
+// targets, foot targets and positions, stance, and when recorded foot contact and the body's
+// pose. Without body.* signals the body is taken as held at the origin (a plant without a world,
+// like the kinematic one); `with_contact` reads leg.*.contact into foot_contact. The columns are
+// moved out of `memory` (a long run holds them once). Throws RunError naming a signal the run did
+// not record. The scalar fields (heights, air, times) are the caller's to set.
+WalkingTrace walking_trace_from_signals(record::MemorySink& memory, const seam::PlantLayout& layout, bool with_contact);
+
+}  // namespace blaberus::analysis

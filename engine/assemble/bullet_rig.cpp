@@ -1,15 +1,18 @@
-#include "tasks/bullet_rig.h"
+#include "assemble/bullet_rig.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "assemble/control_period.h"
+#include "assemble/scenario_pneumatics.h"
+#include "common/atomic_file.h"
+#include "common/errors.h"
 #include "kinematics/forward.h"
-#include "tasks/pneumatic_setup.h"
-#include "tasks/task.h"
+#include "record/signal_scheme.h"
 
-namespace blaberus::tasks {
+namespace blaberus::assemble {
 namespace {
 
 sim::BulletWorldOptions world_options(const dsl::DynamicsConfig& d) {
@@ -37,17 +40,62 @@ sim::BodyMode body_mode(dsl::WalkingMode m) {
   }
 }
 
+Eigen::Vector3d roll_pitch_yaw(const Eigen::Matrix3d& R) {
+  // Z-Y-X (yaw, pitch, roll) angles of the body.
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
+}
 
 }  // namespace
 
-sim::Ticks control_ticks(const dsl::LoadedScenario& loaded) {
+BulletRig::BulletRig(sim::RobotDynamics d, const pneumatics::PneumaticModel* pm, sim::Terrain t)
+    : dynamics(std::move(d)), pneumatics(pm), terrain(std::move(t)) {}
+
+void BulletRig::add_signals(record::SignalRegistry& registry, int d) {
+  if (pneumatics)
+    for (const auto& line : pneumatics->lines) line_p_.push_back(registry.add(record::line_signal(line.name, "p_gauge"), "Pa", d));
+  for (const auto& leg : bullet->layout().legs) contact_.push_back(registry.add(record::leg_signal(leg.name, "contact"), "1", d));
+  for (std::size_t i = 0; i < body_.size(); ++i) body_[i] = registry.add(record::kBodySignals[i], i < 3 ? "m" : "rad", d);
+  air_ = registry.add(record::kAirUsedSignal, "std_l", d);
+}
+
+void BulletRig::set_signals(record::SignalRegistry& registry) const {
+  const auto pose = bullet->world().body_pose();
+  const Eigen::Vector3d p = pose.translation(), rpy = roll_pitch_yaw(pose.linear());
+  for (int i = 0; i < 3; ++i) {
+    registry.set(body_[static_cast<std::size_t>(i)], p(i));
+    registry.set(body_[static_cast<std::size_t>(i + 3)], rpy(i));
+  }
+  const auto& touching = bullet->feet_touching();
+  for (std::size_t l = 0; l < contact_.size(); ++l) registry.set(contact_[l], touching[l] ? 1.0 : 0.0);
+  if (const auto* ps = bullet->pneumatic_state())
+    for (std::size_t l = 0; l < line_p_.size(); ++l) registry.set(line_p_[l], ps->lines[l].pressure - pneumatics->atmosphere);
+  registry.set(air_, sim::standard_litres(bullet->air_used_kg()));
+}
+
+double BulletRig::air_used_std_litres() const { return sim::standard_litres(bullet->air_used_kg()); }
+
+void BulletRig::add_metrics(nlohmann::json& metrics) const {
+  nlohmann::json pre = nlohmann::json::array();
+  const auto& layout = bullet->layout();
+  for (std::size_t j = 0; j < precharge.torque_error.size(); ++j)
+    pre.push_back({{"joint", layout.joint_name(static_cast<int>(j))}, {"torque", load.torque.empty() ? 0.0 : load.torque[j]},
+                   {"missed_by", precharge.torque_error[j]}});
+  metrics["precharge"] = pre;
+  metrics["terrain"] = terrain.describe();
+}
+
+void BulletRig::write_files(const record::RunFolder& run) const {
+  nlohmann::json links = nlohmann::json::array();
+  for (const auto& l : dynamics.links)
+    links.push_back({{"joint", l.name}, {"segment", l.segment}, {"mass_kg", l.mass}, {"com_m", {l.com.x(), l.com.y(), l.com.z()}},
+                     {"principal_inertia_kg_m2", {l.inertia.x(), l.inertia.y(), l.inertia.z()}}, {"inertia_assumed", l.inertia_assumed}});
+  write_file_atomic(run.file("dynamics.json"), nlohmann::json{{"body_mass_kg", dynamics.body_mass}, {"links", links}}.dump(2) + "\n");
+}
+
+seam::Ticks control_ticks(const dsl::LoadedScenario& loaded) {
   const auto& s = loaded.scenario;
-  const double ratio = 1.0 / (s.gait.control_rate.si * s.dynamics.physics_step.si);
-  if (std::abs(ratio - std::round(ratio)) > 1e-6 || std::round(ratio) < 1)
-    throw InputError(source_of(loaded, "gait.control_rate"), "gait.control_rate",
-                     fmt::format("the control period is not a whole number of physics steps ({})", sim::format_duration(s.dynamics.physics_step.si)),
-                     "e.g. control 1 kHz with dynamics.physics_step 1 ms or 0.5 ms");
-  return static_cast<sim::Ticks>(std::llround(ratio));
+  return control_period_ticks(loaded, "gait.control_rate", s.gait.control_rate.si, "dynamics.physics_step", s.dynamics.physics_step.si,
+                              "e.g. control 1 kHz with dynamics.physics_step 1 ms or 0.5 ms");
 }
 
 void validate_bullet_rig(const dsl::LoadedScenario& loaded, const model::Model& model) {
@@ -55,19 +103,19 @@ void validate_bullet_rig(const dsl::LoadedScenario& loaded, const model::Model& 
   (void)sim::robot_dynamics(model, &loaded.sources);
   (void)scenario_pneumatics(loaded, model, false);
   const auto& d = loaded.scenario.dynamics;
-  sim::validate_ground_model(d.ground, source_of(loaded, "dynamics.ground"));
-  (void)sim::Terrain::from_config(d.terrain, path_from_key(loaded, "dynamics.terrain.file", ".").parent_path(),
-                                  source_of(loaded, "dynamics.terrain"));
+  sim::validate_ground_model(d.ground, dsl::source_of(loaded, "dynamics.ground"));
+  (void)sim::Terrain::from_config(d.terrain, dsl::path_from_key(loaded, "dynamics.terrain.file", ".").parent_path(),
+                                  dsl::source_of(loaded, "dynamics.terrain"));
 }
 
-std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, const model::Model& model) {
+std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, const model::Model& model, const pneumatics::PneumaticModel* pm) {
   const auto& s = loaded.scenario;
   const auto& d = s.dynamics;
-  auto rig = std::unique_ptr<BulletRig>(new BulletRig{
-      sim::robot_dynamics(model, &loaded.sources), scenario_pneumatics(loaded, model, true),
-      sim::Terrain::from_config(d.terrain, path_from_key(loaded, "dynamics.terrain.file", ".").parent_path(), source_of(loaded, "dynamics.terrain")),
-      nullptr, {}, {}, nullptr, 0.0, {}, {}});
+  auto rig = std::make_unique<BulletRig>(
+      sim::robot_dynamics(model, &loaded.sources), pm,
+      sim::Terrain::from_config(d.terrain, dsl::path_from_key(loaded, "dynamics.terrain.file", ".").parent_path(), dsl::source_of(loaded, "dynamics.terrain")));
   BulletRig* r = rig.get();
+  r->mode = s.walking.mode;
   sim::BulletPlantOptions o;
   o.world = world_options(d);
   o.mode = body_mode(s.walking.mode);
@@ -88,8 +136,10 @@ std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, co
     std::vector<std::pair<double, double>> ranges;
     for (const auto& leg : model.legs)
       for (const auto& rom : leg.rom) ranges.emplace_back(rom.min, rom.max);
-    r->sensors = std::make_unique<sim::SensorModel>(d.sensors, ranges, r->pneumatics.supply.regulator_absolute * 1.25, s.seed);
-    o.sensor_filter = [r](sim::Sensors& sensors, double dt) { r->sensors->apply(sensors, dt); };
+    // Without pneumatics no pressure is read; the full scale then only has to be valid.
+    const double full_scale = pm ? pm->supply.regulator_absolute * 1.25 : 1e6;
+    r->sensors = std::make_unique<sim::SensorModel>(d.sensors, ranges, full_scale, s.seed);
+    o.sensor_filter = [r](seam::Sensors& sensors, double dt) { r->sensors->apply(sensors, dt); };
     o.sensor_reset = [r] { r->sensors->reset(); };
   }
   for (const auto& p : r->terrain.bullet_pieces()) {
@@ -101,8 +151,8 @@ std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, co
     g.pose.translation() = Eigen::Vector3d(t.x(), t.y(), t.z());
     r->ground.push_back(g);
   }
-  r->plant = std::make_unique<sim::BulletPlant>(model, &r->pneumatics, r->dynamics, std::move(o), r->ground,
-                                                sim::Clock::from_period(d.physics_step.si));
+  r->bullet = std::make_unique<sim::BulletPlant>(model, pm, r->dynamics, std::move(o), r->ground,
+                                                seam::Clock::from_period(d.physics_step.si));
   return rig;
 }
 
@@ -129,19 +179,38 @@ void place_rig(BulletRig& rig, const dsl::LoadedScenario& loaded, const model::M
   body.translation().z() = air ? top + reach + w.air_clearance.si : w.initial.body_height ? w.initial.body_height->si : touch + w.initial.drop.si;
 
   std::vector<double> gauge;
-  switch (w.initial.precharge) {
+  switch (rig.pneumatics ? w.initial.precharge : dsl::PrechargeKind::None) {
     case dsl::PrechargeKind::None: break;
-    case dsl::PrechargeKind::Uniform: gauge.assign(static_cast<std::size_t>(rig.pneumatics.line_count()), w.initial.pressure.si); break;
+    case dsl::PrechargeKind::Uniform: gauge.assign(static_cast<std::size_t>(rig.pneumatics->line_count()), w.initial.pressure.si); break;
     case dsl::PrechargeKind::InverseStatics: {
       const std::vector<char> on_ground(model.legs.size(), air ? 0 : 1);
       const double share = air ? 0.0 : w.mode == dsl::WalkingMode::Supported ? 1.0 - w.support_fraction : 1.0;
       rig.load = sim::static_load(model, rig.dynamics, q0, on_ground, share, s.dynamics.gravity.si);
-      rig.precharge = sim::precharge_pressures(rig.pneumatics, q0, rig.load.torque, w.initial.pressure.si);
+      rig.precharge = sim::precharge_pressures(*rig.pneumatics, q0, rig.load.torque, w.initial.pressure.si);
       gauge = rig.precharge.gauge;
       break;
     }
   }
-  rig.plant->restart_from(q0, body, gauge);
+  rig.bullet->restart_from(q0, body, gauge);
 }
 
-}  // namespace blaberus::tasks
+namespace {
+
+PlantDeclaration declare_bullet(const dsl::LoadedScenario& loaded, const model::Model& model) {
+  const bool pneumatics = loaded.scenario.robot.pneumatics.has_value();
+  return {sim::BulletPlant::declaration(seam::layout_of(model), pneumatics), seam::Clock::from_period(loaded.scenario.dynamics.physics_step.si),
+          control_ticks(loaded), pneumatics, true};
+}
+
+std::unique_ptr<PlantRig> open_bullet(const dsl::LoadedScenario& loaded, const model::Model& model, const pneumatics::PneumaticModel* pm,
+                                      const std::vector<double>& q0) {
+  auto rig = make_bullet_rig(loaded, model, pm);
+  place_rig(*rig, loaded, model, q0);
+  return rig;
+}
+
+}  // namespace
+
+Backend bullet_backend() { return {dsl::BackendKind::Bullet, validate_bullet_rig, declare_bullet, open_bullet}; }
+
+}  // namespace blaberus::assemble

@@ -1,10 +1,12 @@
 #pragma once
-// A scenario's Bullet plant and everything it runs with: the rigid-body model, the compiled
-// pneumatics, the terrain, the sensor model and the seed's ground model at the feet, and the
-// initial state (body height for the run mode, precharged muscles from the inverse statics).
+// The bullet backend: a scenario's Bullet plant and everything it runs with (the rigid-body
+// model, the terrain, the sensor model and the seed's ground model at the feet), its start (body
+// height for the run mode, muscles precharged from the inverse statics), and its ground truth
+// for the recorder: body pose, line pressures, foot contact, air drawn, segment contacts.
 #include <memory>
 #include <vector>
 
+#include "assemble/backend.h"
 #include "dsl/scenario.h"
 #include "model/model.h"
 #include "pneumatics/pneumatic_model.h"
@@ -15,34 +17,56 @@
 #include "sim/sensor_model.h"
 #include "sim/terrain.h"
 
-namespace blaberus::tasks {
+namespace blaberus::assemble {
 
-struct BulletRig {
+class BulletRig final : public PlantRig {
+ public:
   sim::RobotDynamics dynamics;
-  pneumatics::PneumaticModel pneumatics;
+  const pneumatics::PneumaticModel* pneumatics = nullptr;  // the run's; null: the plant takes torques only
   sim::Terrain terrain;
   std::unique_ptr<sim::SensorModel> sensors;
   std::vector<sim::FootContactState> foot_state;
   std::vector<sim::GroundPiece> ground;  // the terrain's Bullet shapes as the world takes them
-  std::unique_ptr<sim::BulletPlant> plant;
+  std::unique_ptr<sim::BulletPlant> bullet;
+  dsl::WalkingMode mode = dsl::WalkingMode::Ground;
   // Set by place_rig:
   double ground_height = 0;    // body origin height when the feet just touch [m above the ground]
   sim::StaticLoad load;        // what the precharge was computed for
   sim::Precharge precharge;
+
+  BulletRig(sim::RobotDynamics d, const pneumatics::PneumaticModel* pm, sim::Terrain t);
+
+  seam::Plant& plant() override { return *bullet; }
+  const char* label() const override { return "Bullet"; }
+  void add_signals(record::SignalRegistry& registry, int decimation) override;
+  void set_signals(record::SignalRegistry& registry) const override;
+  bool body_in_world() const override { return true; }
+  bool feet_meet_ground() const override { return mode != dsl::WalkingMode::Air; }
+  double standing_height() const override { return ground_height; }
+  double air_used_std_litres() const override;
+  std::vector<seam::ContactEvent> contact_events() const override { return bullet->contact_events(); }
+  void add_metrics(nlohmann::json& metrics) const override;
+  void write_files(const record::RunFolder& run) const override;
+
+ private:
+  std::vector<record::SignalId> line_p_, contact_;
+  std::array<record::SignalId, 6> body_;
+  record::SignalId air_;
 };
 
 // Checks everything a Bullet run needs before a run folder exists: the robot's segments and
 // pneumatics, the terrain, the step and rates. InputError naming the key.
 void validate_bullet_rig(const dsl::LoadedScenario& loaded, const model::Model& model);
 
-// Builds the rig with the robot at its zero pose; place_rig then sets the real start.
-std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, const model::Model& model);
+// Builds the rig with the robot at its zero pose; place_rig then sets the real start. `pm`
+// (outliving the rig) drives the muscles; null makes a torque-only plant.
+std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, const model::Model& model, const pneumatics::PneumaticModel* pm);
 
 // The start at joint angles q0: the body where the walking mode wants it (held in the air, or
-// `drop` above the ground), muscles precharged, plant reset to it.
+// `drop` above the ground), muscles precharged (when the rig has them), plant reset to it.
 void place_rig(BulletRig& rig, const dsl::LoadedScenario& loaded, const model::Model& model, const std::vector<double>& q0);
 
 // Physics ticks per control period; InputError at gait.control_rate when not whole.
-sim::Ticks control_ticks(const dsl::LoadedScenario& loaded);
+seam::Ticks control_ticks(const dsl::LoadedScenario& loaded);
 
-}  // namespace blaberus::tasks
+}  // namespace blaberus::assemble

@@ -73,4 +73,23 @@ void compute_duties(const pneumatics::PneumaticModel& pm, const ControllerSettin
   }
 }
 
+void feedback_from_sensors(const seam::Sensors& sensors, const pneumatics::PneumaticModel& pm, std::span<JointFeedback> feedback) {
+  for (std::size_t j = 0; j < feedback.size(); ++j) {
+    const auto& js = sensors.joint(static_cast<int>(j));
+    auto& f = feedback[j];
+    f.q = js.angle.value_or(0.0);
+    f.qdot = js.velocity.value_or(0.0);
+    f.torque = 0.0;
+    f.p_gauge[0] = js.flexor_pressure ? *js.flexor_pressure - pm.atmosphere : 0.0;
+    f.p_gauge[1] = js.extensor_pressure ? *js.extensor_pressure - pm.atmosphere : 0.0;
+  }
+}
+
+seam::ControllerNeeds joint_control_needs(const ControllerSettings& c, const seam::PlantLayout& layout) {
+  seam::JointSensorSet reads = seam::JointSensor::Angle;
+  if (c.kind == dsl::JointControlKind::PD) reads = reads | seam::JointSensor::Velocity;
+  if (c.reflex) reads = reads | seam::kLinePressures;
+  return seam::ControllerNeeds::uniform("joint control", layout, seam::CommandInterface::ValveDuty, reads);
+}
+
 }  // namespace blaberus::control

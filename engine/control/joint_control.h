@@ -19,6 +19,8 @@
 
 #include "dsl/pneumatics_config.h"
 #include "pneumatics/pneumatic_model.h"
+#include "seam/interfaces.h"
+#include "seam/sensors.h"
 
 namespace blaberus::control {
 
@@ -62,5 +64,14 @@ void apply_reflex(std::array<double, 4>& duties, const double p_gauge[2], const 
 // Every joint: duties in valve_index order (4 per joint).
 void compute_duties(const pneumatics::PneumaticModel& pm, const ControllerSettings& c, std::span<const JointDemand> demand,
                     std::span<const JointFeedback> feedback, std::span<double> duties);
+
+// Every joint's feedback from a plant's readings: angle and rate, line pressures above
+// atmospheric; a reading that is absent counts as 0. The pneumatic torque is not measured (0):
+// torque control needs a model of it, which these controllers do not have.
+void feedback_from_sensors(const seam::Sensors& sensors, const pneumatics::PneumaticModel& pm, std::span<JointFeedback> feedback);
+
+// What joint control of every joint needs of a plant: valve duties and angles everywhere, rates
+// for PD, both line pressures for the tensioning reflex.
+seam::ControllerNeeds joint_control_needs(const ControllerSettings& c, const seam::PlantLayout& layout);
 
 }  // namespace blaberus::control

@@ -20,12 +20,23 @@ std::size_t at(int i) { return static_cast<std::size_t>(i); }
 
 }  // namespace
 
-WalkingController::WalkingController(WalkingControllerSetup setup, const sim::Plant& plant) : s_(std::move(setup)) {
+seam::ControllerNeeds WalkingController::needs(const WalkingControllerSetup& setup, const seam::PlantInterfaces& plant) {
+  using seam::CommandInterface;
+  const seam::InterfaceSet produces =
+      setup.pneumatics ? CommandInterface::Position | CommandInterface::ValveDuty : seam::InterfaceSet(CommandInterface::Position);
+  auto n = seam::ControllerNeeds::uniform(kName, plant.layout, produces, seam::JointSensor::Angle);
+  const bool reflex = setup.pneumatics && setup.joint_control.reflex;
+  for (std::size_t j = 0; j < n.reads.size() && j < plant.accepts.size(); ++j)
+    if (reflex && !plant.accepts[j].contains(CommandInterface::Position)) n.reads[j] = n.reads[j] | seam::kLinePressures;
+  return n;
+}
+
+WalkingController::WalkingController(WalkingControllerSetup setup, const seam::PlantInterfaces& plant) : s_(std::move(setup)) {
   check_setup(plant);
   const model::Model& m = *s_.model;
   const std::size_t nj = at(m.joint_count()), nl = m.legs.size();
   q_target_.assign(nj, 0.0);
-  duties_.assign(nj * sim::kValvesPerJoint, 0.0);
+  duties_.assign(nj * seam::kValvesPerJoint, 0.0);
   prev_q_.assign(nj, 0.0);
   prev_t_.assign(nj, 0.0);
   has_prev_.assign(nj, 0);
@@ -66,21 +77,21 @@ WalkingController::WalkingController(WalkingControllerSetup setup, const sim::Pl
   }
 }
 
-void WalkingController::check_setup(const sim::Plant& plant) {
+void WalkingController::check_setup(const seam::PlantInterfaces& plant) {
   if (!s_.model) throw InputError(std::string(kName) + ": no model");
   const model::Model& m = *s_.model;
   const int nj = m.joint_count();
   const std::size_t nl = m.legs.size();
   if (!(s_.control_dt > 0.0) || !std::isfinite(s_.control_dt))
     throw InputError(fmt::format("{}: the control period must be positive, not {} s", kName, s_.control_dt));
-  if (plant.layout().joint_count() != nj)
-    throw InputError(fmt::format("{} drives {} joints but plant '{}' has {}", kName, nj, plant.name(), plant.layout().joint_count()));
+  if (plant.layout.joint_count() != nj)
+    throw InputError(fmt::format("{} drives {} joints but plant '{}' has {}", kName, nj, plant.name, plant.layout.joint_count()));
   for (const auto& leg : m.legs)
     for (int j = 0; j < leg.dof(); ++j) {
       const std::string want = leg.name + "." + leg.joints[at(j)];
-      if (plant.layout().joint_name(leg.first_joint + j) != want)
-        throw InputError(fmt::format("plant '{}' has joint {} where the model has {}", plant.name(),
-                                     plant.layout().joint_name(leg.first_joint + j), want));
+      if (plant.layout.joint_name(leg.first_joint + j) != want)
+        throw InputError(fmt::format("plant '{}' has joint {} where the model has {}", plant.name,
+                                     plant.layout.joint_name(leg.first_joint + j), want));
     }
   if (s_.hold_pose) {
     if (static_cast<int>(s_.hold_q.size()) != nj)
@@ -98,34 +109,23 @@ void WalkingController::check_setup(const sim::Plant& plant) {
         throw InputError(fmt::format("gait.timeline[{}].speed: the pre-planned tripod has a fixed period; speed events need the Cruse network", i));
 }
 
-void WalkingController::choose_interfaces(const sim::Plant& plant) {
-  const int nj = plant.layout().joint_count();
-  const sim::InterfaceSet produces =
-      s_.pneumatics ? sim::CommandInterface::Position | sim::CommandInterface::ValveDuty : sim::InterfaceSet(sim::CommandInterface::Position);
-  mode_.assign(at(nj), sim::CommandInterface::Position);
-  int first = -1, bad = 0;
-  sim::InterfaceSet first_has;
-  for (int j = 0; j < nj; ++j) {
-    const sim::InterfaceSet has = plant.accepts(j);
-    if (has.contains(sim::CommandInterface::Position)) continue;
-    if (s_.pneumatics && has.contains(sim::CommandInterface::ValveDuty)) {
-      mode_[at(j)] = sim::CommandInterface::ValveDuty;
-      any_valves_ = true;
-      continue;
-    }
-    if (first < 0) {
-      first = j;
-      first_has = has;
-    }
-    ++bad;
+void WalkingController::choose_interfaces(const seam::PlantInterfaces& plant) {
+  using seam::CommandInterface;
+  try {
+    seam::check_compatible(needs(s_, plant), plant);
+  } catch (const InputError& e) {
+    // The one hint check_compatible cannot give: valve duties need the robot's pneumatics.
+    bool valves = false;
+    for (const auto& a : plant.accepts) valves = valves || (a.contains(CommandInterface::ValveDuty) && !a.contains(CommandInterface::Position));
+    if (!s_.pneumatics && valves) throw InputError(std::string(e.what()) + "; valve duties need the robot's pneumatics");
+    throw;
   }
-  if (first >= 0) {
-    std::string msg = fmt::format("{} commands {} but plant '{}' {} on joint {}", kName, produces.str(), plant.name(),
-                                  first_has.empty() ? "accepts no commands" : "accepts only " + first_has.str(),
-                                  plant.layout().joint_name(first));
-    if (bad > 1) msg += fmt::format(" (and {} more joint{})", bad - 1, bad > 2 ? "s" : "");
-    if (!s_.pneumatics && first_has.contains(sim::CommandInterface::ValveDuty)) msg += "; valve duties need the robot's pneumatics";
-    throw InputError(msg);
+  const int nj = plant.layout.joint_count();
+  mode_.assign(at(nj), CommandInterface::Position);
+  for (int j = 0; j < nj; ++j) {
+    if (plant.accepts[at(j)].contains(CommandInterface::Position)) continue;
+    mode_[at(j)] = CommandInterface::ValveDuty;  // check_compatible: the only other interface produced
+    any_valves_ = true;
   }
   if (!any_valves_) return;
   const auto& pm = *s_.pneumatics;
@@ -136,20 +136,20 @@ void WalkingController::choose_interfaces(const sim::Plant& plant) {
   if (s_.joint_control.kind == dsl::JointControlKind::Torque)
     throw InputError(fmt::format("joint_control.kind: torque control needs a torque demand, and the {} makes joint angle targets "
                                  "(plant '{}' takes valve duties on joint {}); use p or pd",
-                                 kName, plant.name(), plant.layout().joint_name(static_cast<int>(
-                                                          std::find(mode_.begin(), mode_.end(), sim::CommandInterface::ValveDuty) - mode_.begin()))));
+                                 kName, plant.name, plant.layout.joint_name(static_cast<int>(
+                                                        std::find(mode_.begin(), mode_.end(), CommandInterface::ValveDuty) - mode_.begin()))));
 }
 
-void WalkingController::operator()(const sim::Sensors& sensors, sim::Commands& cmd) {
+void WalkingController::operator()(const seam::Sensors& sensors, seam::Commands& cmd) {
   measure(sensors);
   if (gait_) plan(sensors.time.seconds);
   for (int j = 0; j < static_cast<int>(mode_.size()); ++j)
-    if (mode_[at(j)] == sim::CommandInterface::Position) cmd.set_position(j, q_target_[at(j)]);
+    if (mode_[at(j)] == seam::CommandInterface::Position) cmd.set_position(j, q_target_[at(j)]);
   if (any_valves_) drive_valves(sensors, cmd);
   ++step_;
 }
 
-void WalkingController::measure(const sim::Sensors& sensors) {
+void WalkingController::measure(const seam::Sensors& sensors) {
   const model::Model& m = *s_.model;
   for (std::size_t l = 0; l < m.legs.size(); ++l) {
     const auto& leg = m.legs[l];
@@ -178,14 +178,14 @@ void WalkingController::plan(double t) {
   }
 }
 
-void WalkingController::drive_valves(const sim::Sensors& sensors, sim::Commands& cmd) {
+void WalkingController::drive_valves(const seam::Sensors& sensors, seam::Commands& cmd) {
   const auto& pm = *s_.pneumatics;
   const auto& c = s_.joint_control;
   const double t = sensors.time.seconds;
   for (int j = 0; j < static_cast<int>(mode_.size()); ++j) {
-    if (mode_[at(j)] != sim::CommandInterface::ValveDuty) continue;
-    const sim::JointSensors& js = sensors.joint(j);
-    std::array<double, sim::kValvesPerJoint> d{};  // closed: without an angle the air stays trapped
+    if (mode_[at(j)] != seam::CommandInterface::ValveDuty) continue;
+    const seam::JointSensors& js = sensors.joint(j);
+    std::array<double, seam::kValvesPerJoint> d{};  // closed: without an angle the air stays trapped
     if (js.angle) {
       JointFeedback f;
       f.q = *js.angle;
@@ -204,7 +204,7 @@ void WalkingController::drive_valves(const sim::Sensors& sensors, sim::Commands&
       apply_reflex(d, p_gauge, p_min, c.reflex_gain);
     }
     cmd.set_duties(j, d);
-    std::copy(d.begin(), d.end(), duties_.begin() + static_cast<std::ptrdiff_t>(sim::kValvesPerJoint * j));
+    std::copy(d.begin(), d.end(), duties_.begin() + static_cast<std::ptrdiff_t>(seam::kValvesPerJoint * j));
   }
 }
 

@@ -1,10 +1,15 @@
 #pragma once
 // The control pipeline as one object that runs unchanged on every plant (kinematic, Bullet,
 // hardware): gait -> foot targets -> IK -> joint targets, and on joints where the plant takes
-// valve duties, joint control with the tensioning reflex -> duty cycles. It sees the plant only
+// valve duties, joint control with the tensioning reflex -> duty cycles. It is made from a
+// plant's declaration (seam::PlantInterfaces), before any plant is opened, and sees the plant only
 // through Sensors and Commands; which interface each joint gets is decided once, when it is made.
 //
-// Sensor gaps, per joint and per tick (a real robot has them):
+// What it needs of a plant (checked by seam::check_compatible when it is made): position targets
+// or valve duties on every joint and an angle sensor on every joint; on a valve-driven joint with
+// the tensioning reflex on, both line pressures. Velocities are optional.
+//
+// Sensor dropouts, per joint and per tick (a real robot has them):
 //   - no velocity reading: the backward difference of the last two angle readings is used;
 //   - no angle reading: forward kinematics counts the joint as 0 rad (as the gait tasks always
 //     did) and a valve-driven joint closes its valves (its air stays trapped) that tick, apart
@@ -26,19 +31,21 @@
 #include "ik/leg_solver.h"
 #include "model/model.h"
 #include "pneumatics/pneumatic_model.h"
-#include "sim/commands.h"
-#include "sim/plant.h"
-#include "sim/sensors.h"
+#include "seam/commands.h"
+#include "seam/interfaces.h"
+#include "seam/sensors.h"
 
 namespace blaberus::control {
 
+// Filled from a scenario by assemble::walking_controller_setup (one builder for every task and the
+// benchmark), or by hand in the controller's unit tests.
 struct WalkingControllerSetup {
   const model::Model* model = nullptr;
-  std::vector<gait::FootPath> paths;       // per leg, canonical order (tasks::plan_gait)
+  std::vector<gait::FootPath> paths;       // per leg, canonical order (assemble::plan_gait)
   std::vector<gait::PepRange> pep_ranges;  // per leg (cruse)
   const dsl::GaitConfig* gait = nullptr;   // generator, tripod, cruse, timeline
   std::vector<double> initial_phases;      // cruse
-  std::vector<ik::LegSolver> solvers;      // one per leg, canonical order (tasks::make_leg_solver)
+  std::vector<ik::LegSolver> solvers;      // one per leg, canonical order (assemble::make_leg_solver)
   double control_dt = 0;                   // [s]
   // Only for plants that take valve duties:
   const pneumatics::PneumaticModel* pneumatics = nullptr;
@@ -49,15 +56,19 @@ struct WalkingControllerSetup {
 
 class WalkingController {
  public:
-  // Asks `plant` accepts(j) once per joint, here, and keeps no reference to it: a joint gets
-  // position targets when the plant accepts them, else valve duties (needs `pneumatics`), else
-  // InputError naming the joint. Also InputError for torque joint control on valve joints (the
-  // pipeline makes angle targets, no torque demand) and for speed events on the tripod.
-  // Solves the first pose here, so joint_targets() tells a simulated plant where to start.
-  WalkingController(WalkingControllerSetup setup, const sim::Plant& plant);
+  // What this setup needs of `plant` (its valve joints are those that accept no position targets).
+  static seam::ControllerNeeds needs(const WalkingControllerSetup& setup, const seam::PlantInterfaces& plant);
 
-  // One control tick; usable as sim::Controller (through std::ref or a lambda).
-  void operator()(const sim::Sensors& sensors, sim::Commands& cmd);
+  // Checks the setup and the declaration (seam::check_compatible with needs()) and keeps no
+  // reference to it: a joint gets position targets when the plant accepts them, else valve
+  // duties. InputError naming the joint or key for what does not fit: a joint the plant cannot
+  // take commands for, a missing sensor, torque joint control on valve joints (the pipeline makes
+  // angle targets, no torque demand), speed events on the tripod. Solves the first pose here, so
+  // joint_targets() tells a plant where to start before it is opened.
+  WalkingController(WalkingControllerSetup setup, const seam::PlantInterfaces& plant);
+
+  // One control tick; usable as seam::Controller (through std::ref or a lambda).
+  void operator()(const seam::Sensors& sensors, seam::Commands& cmd);
 
   // What it decided this tick, for the recorder; storage allocated once.
   std::span<const double> joint_targets() const { return q_target_; }  // [rad] per joint
@@ -69,23 +80,24 @@ class WalkingController {
   std::int64_t ik_off_target() const { return ik_off_; }  // answers whose FK misses by > 0.05 in
   const gait::Gait& gait() const;   // RunError when holding a pose
   gait::CruseGait* cruse() { return cruse_; }  // nullptr for the tripod and when holding a pose
+  const gait::CruseGait* cruse() const { return cruse_; }
   void command_speed(double v);     // [m/s]; InputError for the tripod (its period is fixed)
   std::span<const double> duties() const { return duties_; }  // valve_index order; 0 on position joints
-  sim::CommandInterface interface_of(int joint) const { return mode_.at(static_cast<std::size_t>(joint)); }
+  seam::CommandInterface interface_of(int joint) const { return mode_.at(static_cast<std::size_t>(joint)); }
 
  private:
-  void check_setup(const sim::Plant& plant);
-  void choose_interfaces(const sim::Plant& plant);
-  void measure(const sim::Sensors& sensors);
+  void check_setup(const seam::PlantInterfaces& plant);
+  void choose_interfaces(const seam::PlantInterfaces& plant);
+  void measure(const seam::Sensors& sensors);
   void plan(double t);
-  void drive_valves(const sim::Sensors& sensors, sim::Commands& cmd);
+  void drive_valves(const seam::Sensors& sensors, seam::Commands& cmd);
 
   WalkingControllerSetup s_;
   std::unique_ptr<gait::Gait> gait_;
   gait::CruseGait* cruse_ = nullptr;
   std::vector<dsl::TimelineEvent> timeline_;  // sorted by time
   std::size_t next_event_ = 0;
-  std::vector<sim::CommandInterface> mode_;
+  std::vector<seam::CommandInterface> mode_;
   bool any_valves_ = false;
   std::vector<double> q_target_, leg_q_, measured_x_, duties_;
   std::vector<Eigen::Vector3d> foot_targets_, feet_;

@@ -5,7 +5,7 @@
 // from the robot file's `pneumatics:` and the compiled kinematic Model; run state lives in
 // PneumaticState (pneumatics/system.h).
 //
-// Orders: line index = 2 * joint + (0 flexor | 1 extensor), so valve index (sim/plant_layout.h)
+// Orders: line index = 2 * joint + (0 flexor | 1 extensor), so valve index (seam/plant_layout.h)
 // = 2 * line + (0 inlet | 1 outlet). Joint angles are the model's (engine convention, each leg in
 // its own signs); the geometry is written for the right-side leg and mirrored with mirror_sign.
 #include <string>

@@ -1,4 +1,4 @@
-#include "sim/clock.h"
+#include "seam/clock.h"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 
 #include "common/errors.h"
 
-namespace blaberus::sim {
+namespace blaberus::seam {
 
 std::string format_duration(double s) {
   const double a = std::fabs(s);
@@ -88,4 +88,4 @@ Rate Clock::rate_from_ticks(std::string_view what, Ticks period) const {
   return Rate(std::string(what), period, seconds(period));
 }
 
-}  // namespace blaberus::sim
+}  // namespace blaberus::seam

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <utility>
 
-namespace blaberus::sim {
+namespace blaberus::seam {
 
 using Ticks = std::int64_t;
 
@@ -78,4 +78,4 @@ class Clock {
 // "0.7 ms", "1.2 s", "50 us": the unit a person would use, for messages.
 std::string format_duration(double seconds);
 
-}  // namespace blaberus::sim
+}  // namespace blaberus::seam

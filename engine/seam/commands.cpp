@@ -1,8 +1,8 @@
-#include "sim/commands.h"
+#include "seam/commands.h"
 
 #include <stdexcept>
 
-namespace blaberus::sim {
+namespace blaberus::seam {
 
 std::string_view to_string(CommandInterface i) {
   switch (i) {
@@ -59,4 +59,4 @@ void Commands::clear() {
   for (auto& c : joints_) c = JointCommand{};
 }
 
-}  // namespace blaberus::sim
+}  // namespace blaberus::seam

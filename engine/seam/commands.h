@@ -10,9 +10,9 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/plant_layout.h"
+#include "seam/plant_layout.h"
 
-namespace blaberus::sim {
+namespace blaberus::seam {
 
 enum class CommandInterface : std::uint8_t {
   Position = 1,   // joint angle target [rad]; the plant tracks it (kinematic plant)
@@ -85,4 +85,4 @@ class Commands {
   std::vector<JointCommand> joints_;
 };
 
-}  // namespace blaberus::sim
+}  // namespace blaberus::seam

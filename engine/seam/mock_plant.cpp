@@ -1,9 +1,9 @@
-#include "sim/mock_plant.h"
+#include "seam/mock_plant.h"
 
-namespace blaberus::sim {
+namespace blaberus::seam {
 
 MockPlant::MockPlant(PlantLayout layout, Clock clock, MockPlantOptions options)
-    : Plant(options.name, layout, clock), accepts_(layout.joints.size(), options.accepts), state_(layout) {
+    : Plant(PlantInterfaces::uniform(options.name, layout, options.accepts, options.measures, options.feet), clock), state_(layout) {
   do_reset();
   resets_ = 0;  // construction is not a reset call
 }
@@ -48,4 +48,4 @@ void MockPlant::do_reset() {
   last_.reset();
 }
 
-}  // namespace blaberus::sim
+}  // namespace blaberus::seam

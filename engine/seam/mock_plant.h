@@ -6,21 +6,22 @@
 #include <string>
 #include <vector>
 
-#include "sim/plant.h"
+#include "seam/plant.h"
 
-namespace blaberus::sim {
+namespace blaberus::seam {
 
 struct MockPlantOptions {
   std::string name = "mock";
   InterfaceSet accepts = CommandInterface::Position;  // on every joint, unless set_accepts() says otherwise
+  JointSensorSet measures = JointSensor::Angle | JointSensor::Velocity | kLinePressures;  // on every joint
+  FootSensorSet feet = FootSensor::Contact | FootSensor::Force;                           // on every foot
 };
 
 class MockPlant : public Plant {
  public:
   MockPlant(PlantLayout layout, Clock clock, MockPlantOptions options = {});
 
-  InterfaceSet accepts(int joint) const override { return accepts_.at(joint); }
-  void set_accepts(int joint, InterfaceSet s) { accepts_.at(joint) = s; }
+  void set_accepts(int joint, InterfaceSet s) { redeclare_accepts(joint, s); }
 
   // One-shot: when plant time reaches `at`, advance() stops there and raises an Injected fault.
   void inject_fault_at(Ticks at, std::string message = "injected fault");
@@ -52,7 +53,6 @@ class MockPlant : public Plant {
   void do_reset() override;
 
  private:
-  std::vector<InterfaceSet> accepts_;
   Sensors state_;
   std::optional<Commands> last_;  // the command being "tracked"
   std::optional<Ticks> fault_at_;
@@ -63,4 +63,4 @@ class MockPlant : public Plant {
   int reads_ = 0, resets_ = 0;
 };
 
-}  // namespace blaberus::sim
+}  // namespace blaberus::seam

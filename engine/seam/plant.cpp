@@ -1,4 +1,4 @@
-#include "sim/plant.h"
+#include "seam/plant.h"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 
 #include "common/errors.h"
 
-namespace blaberus::sim {
+namespace blaberus::seam {
 
 std::string_view to_string(FaultKind k) {
   switch (k) {
@@ -24,45 +24,72 @@ std::string_view to_string(FaultKind k) {
 
 std::string Fault::str() const { return fmt::format("t={:.6g} s: {}", time.seconds, message); }
 
-Plant::Plant(std::string name, PlantLayout layout, Clock clock)
-    : name_(std::move(name)), layout_(std::move(layout)), clock_(clock) {
-  layout_.validate();
+Plant::Plant(PlantInterfaces interfaces, Clock clock) : interfaces_(std::move(interfaces)), clock_(clock) {
+  interfaces_.validate();
+  constexpr JointSensorSet every_joint_sensor = JointSensor::Angle | JointSensor::Velocity | kLinePressures;
+  constexpr FootSensorSet every_foot_sensor = FootSensor::Contact | FootSensor::Force;
+  for (const auto m : interfaces_.measures) drops_readings_ = drops_readings_ || m != every_joint_sensor;
+  for (const auto f : interfaces_.feet) drops_readings_ = drops_readings_ || f != every_foot_sensor;
 }
 
 void Plant::read(Sensors& out) {
-  if (out.joint_count() != layout_.joint_count() || out.foot_count() != layout_.leg_count())
+  if (out.joint_count() != layout().joint_count() || out.foot_count() != layout().leg_count())
     throw RunError(fmt::format("sensors sized for {} joints and {} feet read from plant '{}' with {} and {}",
-                               out.joint_count(), out.foot_count(), name_, layout_.joint_count(),
-                               layout_.leg_count()));
+                               out.joint_count(), out.foot_count(), name(), layout().joint_count(),
+                               layout().leg_count()));
   out.clear();
   out.time = clock_.stamp(now_);
   do_read(out);
+  if (drops_readings_) drop_undeclared(out);
+}
+
+void Plant::drop_undeclared(Sensors& out) const {
+  for (int j = 0; j < out.joint_count(); ++j) {
+    const JointSensorSet has = interfaces_.measures[static_cast<std::size_t>(j)];
+    auto& js = out.joint(j);
+    if (!has.contains(JointSensor::Angle)) js.angle.reset();
+    if (!has.contains(JointSensor::Velocity)) js.velocity.reset();
+    if (!has.contains(JointSensor::FlexorPressure)) js.flexor_pressure.reset();
+    if (!has.contains(JointSensor::ExtensorPressure)) js.extensor_pressure.reset();
+  }
+  for (int l = 0; l < out.foot_count(); ++l) {
+    const FootSensorSet has = interfaces_.feet[static_cast<std::size_t>(l)];
+    auto& fs = out.foot(l);
+    if (!has.contains(FootSensor::Contact)) fs.contact.reset();
+    if (!has.contains(FootSensor::Force)) fs.force.reset();
+  }
+}
+
+void Plant::redeclare_accepts(int joint, InterfaceSet accepts) {
+  if (now_ != 0) throw RunError(fmt::format("plant '{}' changed what it accepts during a run", name()));
+  interfaces_.accepts.at(static_cast<std::size_t>(joint)) = accepts;
 }
 
 void Plant::write(const Commands& cmd) {
   refuse_if_faulted("write");
   if (in_safe_state_)
-    throw RunError(fmt::format("plant '{}' is in its safe state; reset() it before writing commands", name_));
+    throw RunError(fmt::format("plant '{}' is in its safe state; reset() it before writing commands", name()));
   if (validate(cmd)) do_write(cmd);
 }
 
 bool Plant::validate(const Commands& cmd) {
-  if (cmd.joint_count() != layout_.joint_count()) {
+  const PlantLayout& lay = layout();
+  if (cmd.joint_count() != lay.joint_count()) {
     raise_fault(FaultKind::LayoutMismatch, -1,
-                fmt::format("commands for {} joints written to plant '{}' with {} joints", cmd.joint_count(), name_,
-                            layout_.joint_count()));
+                fmt::format("commands for {} joints written to plant '{}' with {} joints", cmd.joint_count(), name(),
+                            lay.joint_count()));
     return false;
   }
-  for (int j = 0; j < layout_.joint_count(); ++j) {
+  for (int j = 0; j < lay.joint_count(); ++j) {
     const JointCommand& c = cmd.joint(j);
-    const std::string& jn = layout_.joints[j].name;
+    const std::string& jn = lay.joints[j].name;
     if (!c.mode) {
-      raise_fault(FaultKind::MissingCommand, j, fmt::format("no command for joint {} (plant '{}')", jn, name_));
+      raise_fault(FaultKind::MissingCommand, j, fmt::format("no command for joint {} (plant '{}')", jn, name()));
       return false;
     }
     if (!accepts(j).contains(*c.mode)) {
       raise_fault(FaultKind::WrongInterface, j,
-                  fmt::format("plant '{}' accepts only {} on joint {} but was sent {}", name_, accepts(j).str(), jn,
+                  fmt::format("plant '{}' accepts only {} on joint {} but was sent {}", name(), accepts(j).str(), jn,
                               to_string(*c.mode)));
       return false;
     }
@@ -82,7 +109,7 @@ bool Plant::validate(const Commands& cmd) {
         for (int k = 0; k < kValvesPerJoint; ++k) {
           const double d = c.duty[k];
           if (std::isfinite(d) && d >= 0.0 && d <= 1.0) continue;
-          const std::string vn = layout_.valve_name(j * kValvesPerJoint + k);
+          const std::string vn = lay.valve_name(j * kValvesPerJoint + k);
           if (!std::isfinite(d))
             raise_fault(FaultKind::NotFinite, j, fmt::format("valve duty for {} is {}", vn, d));
           else
@@ -97,7 +124,7 @@ bool Plant::validate(const Commands& cmd) {
 
 void Plant::advance(Ticks n) {
   refuse_if_faulted("advance");
-  if (n < 0) throw RunError(fmt::format("plant '{}' asked to advance by {} ticks", name_, n));
+  if (n < 0) throw RunError(fmt::format("plant '{}' asked to advance by {} ticks", name(), n));
   if (n == 0) return;
   Ticks done = do_advance(n);
   if (done < 0) done = 0;
@@ -105,7 +132,7 @@ void Plant::advance(Ticks n) {
   now_ += done;
   if (done < n && !faulted())
     raise_fault(FaultKind::Simulation, -1,
-                fmt::format("plant '{}' stopped after {} of {} ticks without a reason", name_, done, n));
+                fmt::format("plant '{}' stopped after {} of {} ticks without a reason", name(), done, n));
 }
 
 void Plant::safe_state() {
@@ -131,36 +158,8 @@ void Plant::raise_fault_at(Ticks at, FaultKind kind, int joint, std::string mess
 
 void Plant::refuse_if_faulted(std::string_view call) const {
   if (faulted())
-    throw RunError(fmt::format("plant '{}' refuses {}() in a fault state ({}); reset() it first", name_, call,
+    throw RunError(fmt::format("plant '{}' refuses {}() in a fault state ({}); reset() it first", name(), call,
                                faults_.front().message));
 }
 
-ControllerNeeds ControllerNeeds::uniform(std::string name, const PlantLayout& layout, InterfaceSet produces) {
-  return ControllerNeeds{std::move(name), std::vector<InterfaceSet>(layout.joints.size(), produces)};
-}
-
-void check_compatible(const ControllerNeeds& controller, const Plant& plant) {
-  const PlantLayout& layout = plant.layout();
-  if (static_cast<int>(controller.joints.size()) != layout.joint_count())
-    throw InputError(fmt::format("controller '{}' drives {} joints but plant '{}' has {}", controller.name,
-                                 controller.joints.size(), plant.name(), layout.joint_count()));
-  int first = -1, bad = 0;
-  for (int j = 0; j < layout.joint_count(); ++j) {
-    if ((controller.joints[j] & plant.accepts(j)).empty()) {
-      if (first < 0) first = j;
-      ++bad;
-    }
-  }
-  if (first < 0) return;
-  const InterfaceSet wants = controller.joints[first], has = plant.accepts(first);
-  std::string msg =
-      wants.empty()
-          ? fmt::format("controller '{}' sends no commands to joint {}", controller.name, layout.joints[first].name)
-          : fmt::format("controller '{}' commands {} but plant '{}' {} on joint {}", controller.name, wants.str(),
-                        plant.name(), has.empty() ? "accepts no commands" : "accepts only " + has.str(),
-                        layout.joints[first].name);
-  if (bad > 1) msg += fmt::format(" (and {} more joint{})", bad - 1, bad > 2 ? "s" : "");
-  throw InputError(msg);
-}
-
-}  // namespace blaberus::sim
+}  // namespace blaberus::seam

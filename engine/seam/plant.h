@@ -1,7 +1,8 @@
 #pragma once
 // The one seam between control and the world (as ros2_control's hardware interface): the
 // kinematic plant, the Bullet plant and the real robot all derive from Plant, and a controller
-// sees only Sensors in and Commands out.
+// sees only Sensors in and Commands out. What a plant accepts and measures is declared once, at
+// construction (seam/interfaces.h), and never changes over a run.
 //
 // The public calls are non-virtual on purpose: validation of commands, the fault latch and the
 // clock live here once, so no backend can forget to refuse a NaN duty or to stop after a fault.
@@ -12,12 +13,13 @@
 #include <utility>
 #include <vector>
 
-#include "sim/clock.h"
-#include "sim/commands.h"
-#include "sim/plant_layout.h"
-#include "sim/sensors.h"
+#include "seam/clock.h"
+#include "seam/commands.h"
+#include "seam/interfaces.h"
+#include "seam/plant_layout.h"
+#include "seam/sensors.h"
 
-namespace blaberus::sim {
+namespace blaberus::seam {
 
 enum class FaultKind {
   WrongInterface,  // a joint commanded through an interface the plant does not accept
@@ -45,21 +47,25 @@ enum class SafeStateMode { HoldAir, Vent };
 
 class Plant {
  public:
-  Plant(std::string name, PlantLayout layout, Clock clock);
+  // Throws InputError for a declaration that does not fit its layout.
+  Plant(PlantInterfaces interfaces, Clock clock);
   virtual ~Plant() = default;
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;
 
-  const std::string& name() const { return name_; }  // "kinematic", "bullet", "hardware"
-  const PlantLayout& layout() const { return layout_; }
+  const std::string& name() const { return interfaces_.name; }  // "kinematic", "bullet", "hardware"
+  const PlantLayout& layout() const { return interfaces_.layout; }
+  const PlantInterfaces& interfaces() const { return interfaces_; }
   const Clock& clock() const { return clock_; }
   Ticks now() const { return now_; }
 
-  // The command interfaces this plant accepts on `joint`. Constant over a run.
-  virtual InterfaceSet accepts(int joint) const = 0;
+  // The command interfaces this plant accepts on `joint` and the sensors it has there.
+  InterfaceSet accepts(int joint) const { return interfaces_.accepts.at(static_cast<std::size_t>(joint)); }
+  JointSensorSet measures(int joint) const { return interfaces_.measures.at(static_cast<std::size_t>(joint)); }
 
-  // Clears `out`, stamps it with now() and lets the backend fill what it measures. Allowed in
-  // a fault state, so the last readings can be inspected. `out` must be sized from layout().
+  // Clears `out`, stamps it with now() and lets the backend fill what it measures; a reading the
+  // plant did not declare is dropped, so a controller never comes to rely on one. Allowed in a
+  // fault state, so the last readings can be inspected. `out` must be sized from layout().
   void read(Sensors& out);
 
   // Validates the whole command set first (size, a command on every joint, an accepted
@@ -84,7 +90,7 @@ class Plant {
 
   bool faulted() const { return !faults_.empty(); }
   const std::vector<Fault>& faults() const { return faults_; }
-  // Called on every fault as it is raised (e.g. the recorder marks it, the CLI prints it).
+  // Called on every fault as it is raised (a run writes it to events.jsonl and the manifest).
   void on_fault(std::function<void(const Fault&)> listener) { listener_ = std::move(listener); }
 
  protected:
@@ -99,13 +105,17 @@ class Plant {
   void raise_fault(FaultKind kind, int joint, std::string message);
   void raise_fault_at(Ticks at, FaultKind kind, int joint, std::string message);
 
+  // Before a run only (the mock plant's tests): what `joint` accepts from now on.
+  void redeclare_accepts(int joint, InterfaceSet accepts);
+
  private:
   bool validate(const Commands& cmd);
   void refuse_if_faulted(std::string_view call) const;
+  void drop_undeclared(Sensors& out) const;
 
-  std::string name_;
-  PlantLayout layout_;
+  PlantInterfaces interfaces_;
   Clock clock_;
+  bool drops_readings_ = false;  // some joint or foot lacks a sensor: read() must mask
   Ticks now_ = 0;
   SafeStateMode safe_mode_ = SafeStateMode::HoldAir;
   bool in_safe_state_ = false;
@@ -113,17 +123,4 @@ class Plant {
   std::function<void(const Fault&)> listener_;
 };
 
-// What a controller produces, per joint (a controller may be able to produce several).
-struct ControllerNeeds {
-  std::string name;                  // "tripod+P"
-  std::vector<InterfaceSet> joints;  // indexed like the plant layout's joints
-  static ControllerNeeds uniform(std::string name, const PlantLayout& layout, InterfaceSet produces);
-};
-
-// Before a run: throws InputError unless, on every joint, the plant accepts at least one
-// interface the controller produces. The message names the first bad joint, e.g. "controller
-// 'tripod+P' commands valve duties but plant 'kinematic' accepts only position targets on joint
-// RF.alpha (and 23 more joints)".
-void check_compatible(const ControllerNeeds& controller, const Plant& plant);
-
-}  // namespace blaberus::sim
+}  // namespace blaberus::seam

@@ -1,4 +1,4 @@
-#include "sim/plant_layout.h"
+#include "seam/plant_layout.h"
 
 #include <fmt/format.h>
 
@@ -6,8 +6,9 @@
 #include <stdexcept>
 
 #include "common/errors.h"
+#include "model/model.h"
 
-namespace blaberus::sim {
+namespace blaberus::seam {
 
 std::string_view to_string(Muscle m) { return m == Muscle::Flexor ? "flexor" : "extensor"; }
 std::string_view to_string(Valve v) { return v == Valve::Inlet ? "inlet" : "outlet"; }
@@ -67,4 +68,10 @@ PlantLayout make_layout(const std::vector<LegSpec>& legs) {
   return out;
 }
 
-}  // namespace blaberus::sim
+PlantLayout layout_of(const model::Model& model) {
+  std::vector<LegSpec> legs;
+  for (const auto& l : model.legs) legs.push_back(LegSpec{l.name, l.joints});
+  return make_layout(legs);
+}
+
+}  // namespace blaberus::seam

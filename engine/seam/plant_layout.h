@@ -6,7 +6,11 @@
 #include <string_view>
 #include <vector>
 
-namespace blaberus::sim {
+namespace blaberus::model {
+struct Model;
+}
+
+namespace blaberus::seam {
 
 // Each joint is driven by an antagonistic pair of air muscles; each muscle has an inlet
 // (supply) and an outlet (exhaust) valve.
@@ -74,4 +78,8 @@ struct LegSpec {
 };
 PlantLayout make_layout(const std::vector<LegSpec>& legs);
 
-}  // namespace blaberus::sim
+// The plant layout of a compiled model: its legs and joints in canonical order ("RF.alpha").
+// Every backend is sized from it.
+PlantLayout layout_of(const model::Model& model);
+
+}  // namespace blaberus::seam

@@ -1,4 +1,4 @@
-#include "sim/run_loop.h"
+#include "seam/run_loop.h"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include <exception>
 #include <utility>
 
-namespace blaberus::sim {
+namespace blaberus::seam {
 
 std::string_view to_string(RunStatus s) {
   switch (s) {
@@ -70,4 +70,4 @@ RunResult RunLoop::run(const RunOptions& options, const Controller& controller, 
   return r;
 }
 
-}  // namespace blaberus::sim
+}  // namespace blaberus::seam

@@ -12,10 +12,10 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/clock.h"
-#include "sim/plant.h"
+#include "seam/clock.h"
+#include "seam/plant.h"
 
-namespace blaberus::sim {
+namespace blaberus::seam {
 
 // The controller: called once per control tick with fresh sensors; fills the commands it wants
 // (previous values persist, see Commands).
@@ -77,4 +77,4 @@ class RunLoop {
   Commands commands_;
 };
 
-}  // namespace blaberus::sim
+}  // namespace blaberus::seam

@@ -1,6 +1,6 @@
-#include "sim/sensors.h"
+#include "seam/sensors.h"
 
-namespace blaberus::sim {
+namespace blaberus::seam {
 
 Sensors::Sensors(const PlantLayout& layout) : joints_(layout.joints.size()), feet_(layout.legs.size()) {}
 
@@ -10,4 +10,4 @@ void Sensors::clear() {
   for (auto& f : feet_) f = FootSensors{};
 }
 
-}  // namespace blaberus::sim
+}  // namespace blaberus::seam

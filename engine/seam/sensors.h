@@ -3,17 +3,19 @@
 // truth a simulator knows (body pose, true contact forces, chamber temperatures) does not belong
 // here; it goes to the recorder, so a controller tested in simulation cannot cheat.
 //
-// Every field is a std::optional: a kinematic plant has no pressures, the real robot has no
-// velocity sensors, a broken pressure line reads as absent. optional<double> lives inline in a
-// vector allocated once from the layout, so reading and clearing are allocation-free per tick.
+// Every field is a std::optional. Which sensors a plant has is declared up front
+// (PlantInterfaces::measures: a kinematic plant has no pressures, the real robot has no velocity
+// sensors) and Plant::read drops anything undeclared; a declared reading that is absent on one
+// tick is a dropout (a broken line, a lost frame). optional<double> lives inline in a vector
+// allocated once from the layout, so reading and clearing are allocation-free per tick.
 #include <optional>
 #include <span>
 #include <vector>
 
-#include "sim/clock.h"
-#include "sim/plant_layout.h"
+#include "seam/clock.h"
+#include "seam/plant_layout.h"
 
-namespace blaberus::sim {
+namespace blaberus::seam {
 
 struct JointSensors {
   std::optional<double> angle;              // [rad], model joint convention
@@ -57,4 +59,4 @@ class Sensors {
   std::vector<FootSensors> feet_;
 };
 
-}  // namespace blaberus::sim
+}  // namespace blaberus::seam

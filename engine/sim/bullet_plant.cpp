@@ -5,15 +5,22 @@
 #include <cmath>
 
 #include "common/errors.h"
-#include "sim/kinematic_plant.h"
 
 namespace blaberus::sim {
 
 double standard_litres(double kg) { return kg / 1.2041 * 1000.0; }  // ANR density 1.2041 kg/m^3
 
+seam::PlantInterfaces BulletPlant::declaration(seam::PlantLayout layout, bool pneumatics) {
+  using seam::CommandInterface, seam::JointSensor;
+  const seam::InterfaceSet accepts = pneumatics ? (CommandInterface::ValveDuty | CommandInterface::Torque) : seam::InterfaceSet(CommandInterface::Torque);
+  const seam::JointSensorSet measures = pneumatics ? (JointSensor::Angle | JointSensor::Velocity | seam::kLinePressures)
+                                                   : (JointSensor::Angle | JointSensor::Velocity);
+  return seam::PlantInterfaces::uniform("bullet", std::move(layout), accepts, measures, seam::FootSensor::Contact | seam::FootSensor::Force);
+}
+
 BulletPlant::BulletPlant(const model::Model& model, const pneumatics::PneumaticModel* pm, const RobotDynamics& rd,
-                         BulletPlantOptions options, const std::vector<GroundPiece>& ground, Clock clock)
-    : Plant("bullet", layout_of(model), clock), pm_(pm), o_(std::move(options)) {
+                         BulletPlantOptions options, const std::vector<GroundPiece>& ground, seam::Clock clock)
+    : Plant(declaration(seam::layout_of(model), pm != nullptr), clock), pm_(pm), o_(std::move(options)) {
   const auto n = static_cast<std::size_t>(layout().joint_count());
   if (rd.links.size() != n) throw InputError("bullet plant: the dynamics have a different number of joints than the model");
   if (pm_ && static_cast<std::size_t>(pm_->joint_count()) != n)
@@ -40,10 +47,6 @@ BulletPlant::BulletPlant(const model::Model& model, const pneumatics::PneumaticM
 }
 
 BulletPlant::~BulletPlant() = default;
-
-InterfaceSet BulletPlant::accepts(int) const {
-  return pm_ ? (CommandInterface::ValveDuty | CommandInterface::Torque) : InterfaceSet(CommandInterface::Torque);
-}
 
 void BulletPlant::restart_from(std::vector<double> q, const Eigen::Isometry3d& body, std::vector<double> gauge) {
   if (q.size() != q_.size()) throw InputError("bullet plant: restart_from needs one angle per joint");
@@ -75,7 +78,7 @@ void BulletPlant::do_reset() {
   if (o_.sensor_reset) o_.sensor_reset();
 }
 
-void BulletPlant::do_read(Sensors& out) {
+void BulletPlant::do_read(seam::Sensors& out) {
   for (int j = 0; j < out.joint_count(); ++j) {
     auto& js = out.joint(j);
     js.angle = q_[static_cast<std::size_t>(j)];
@@ -95,13 +98,13 @@ void BulletPlant::do_read(Sensors& out) {
   last_read_ = out.time.seconds;
 }
 
-void BulletPlant::do_write(const Commands& cmd) {
+void BulletPlant::do_write(const seam::Commands& cmd) {
   for (int j = 0; j < cmd.joint_count(); ++j) {
     const auto& c = cmd.joint(j);
     const auto jj = static_cast<std::size_t>(j);
-    torque_mode_[jj] = c.mode == CommandInterface::Torque;
+    torque_mode_[jj] = c.mode == seam::CommandInterface::Torque;
     torque_cmd_[jj] = c.torque;
-    for (int v = 0; v < kValvesPerJoint; ++v) duties_[4 * jj + static_cast<std::size_t>(v)] = torque_mode_[jj] ? 0.0 : c.duty[static_cast<std::size_t>(v)];
+    for (int v = 0; v < seam::kValvesPerJoint; ++v) duties_[4 * jj + static_cast<std::size_t>(v)] = torque_mode_[jj] ? 0.0 : c.duty[static_cast<std::size_t>(v)];
   }
   if (pm_) pneumatics::set_duties(*pm_, ps_, duties_);
 }
@@ -114,12 +117,12 @@ const std::vector<double>& BulletPlant::foot_normal_forces() const {
   return o_.foot_ground ? foot_load_ext_ : world_->contacts().foot_normal_force;
 }
 
-Ticks BulletPlant::do_advance(Ticks n) {
+seam::Ticks BulletPlant::do_advance(seam::Ticks n) {
   const double dt = clock().tick_seconds();
   const double g = o_.world.gravity;
   const Eigen::Vector3d support =
       o_.mode == BodyMode::Supported ? Eigen::Vector3d(0, 0, o_.support_fraction * world_->dynamics().total_mass() * g) : Eigen::Vector3d::Zero();
-  for (Ticks k = 0; k < n; ++k) {
+  for (seam::Ticks k = 0; k < n; ++k) {
     if (pm_) {
       pneumatics::advance(*pm_, o_.pneumatic, ps_, q_, qdot_, dt, tau_pneu_);
       air_used_ += ps_.supply_flow * dt;
@@ -142,7 +145,7 @@ Ticks BulletPlant::do_advance(Ticks n) {
       q_[j] = world_->q(static_cast<int>(j));
       qdot_[j] = world_->qdot(static_cast<int>(j));
     }
-    const Ticks at = now() + k + 1;
+    const seam::Ticks at = now() + k + 1;
     track_contacts(clock().seconds(at));
     if (!check_divergence(at)) return k + 1;
   }
@@ -156,9 +159,8 @@ void BulletPlant::track_contacts(double t) {
   for (std::size_t i = 0; i < on.size(); ++i) {
     if (on[i] == part_on_[i]) continue;
     const int link = static_cast<int>(i) - 1;
-    ContactEvent e;
+    seam::ContactEvent e;
     e.t = t;
-    e.link = link;
     e.start = on[i] != 0;
     if (link < 0) {
       e.part = "body";
@@ -172,11 +174,11 @@ void BulletPlant::track_contacts(double t) {
   }
 }
 
-bool BulletPlant::check_divergence(Ticks at) {
+bool BulletPlant::check_divergence(seam::Ticks at) {
   const double dt = clock().tick_seconds();
   const Eigen::Isometry3d body = world_->body_pose();
   const auto fail = [&](int joint, const std::string& what) {
-    raise_fault_at(at, FaultKind::Simulation, joint, "the simulation diverged: " + what + "; the run stops here and keeps what it recorded");
+    raise_fault_at(at, seam::FaultKind::Simulation, joint, "the simulation diverged: " + what + "; the run stops here and keeps what it recorded");
     return false;
   };
   if (!body.matrix().allFinite()) return fail(-1, "the body pose is not finite");
@@ -202,7 +204,7 @@ bool BulletPlant::check_divergence(Ticks at) {
   return true;
 }
 
-void BulletPlant::do_safe_state(SafeStateMode mode) {
+void BulletPlant::do_safe_state(seam::SafeStateMode mode) {
   if (!pm_) {
     std::fill(torque_cmd_.begin(), torque_cmd_.end(), 0.0);
     return;
@@ -211,7 +213,7 @@ void BulletPlant::do_safe_state(SafeStateMode mode) {
     torque_mode_[j] = 0;
     for (int m = 0; m < 2; ++m) {
       duties_[4 * j + 2 * static_cast<std::size_t>(m)] = 0.0;
-      duties_[4 * j + 2 * static_cast<std::size_t>(m) + 1] = mode == SafeStateMode::Vent ? 1.0 : 0.0;
+      duties_[4 * j + 2 * static_cast<std::size_t>(m) + 1] = mode == seam::SafeStateMode::Vent ? 1.0 : 0.0;
     }
   }
   pneumatics::set_duties(*pm_, ps_, duties_);

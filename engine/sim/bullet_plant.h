@@ -15,8 +15,9 @@
 
 #include "model/model.h"
 #include "pneumatics/system.h"
+#include "seam/contact_event.h"
+#include "seam/plant.h"
 #include "sim/bullet_world.h"
-#include "sim/plant.h"
 
 namespace blaberus::sim {
 
@@ -29,14 +30,6 @@ enum class BodyMode {
 struct DivergenceLimits {
   double max_joint_velocity = 60;  // [rad/s]
   double max_kinetic_energy = 200; // [J]
-};
-
-struct ContactEvent {
-  double t = 0;
-  int leg = -1;          // -1: the body
-  int link = -1;
-  std::string part;      // "coxa_II", "femur", "tibia", "body"
-  bool start = true;     // false: the part left the ground
 };
 
 struct BulletPlantOptions {
@@ -53,18 +46,20 @@ struct BulletPlantOptions {
   // velocity in, world force on the foot out. Empty: Bullet's contacts.
   std::function<Eigen::Vector3d(int leg, const Eigen::Vector3d& p, const Eigen::Vector3d& v, bool& touching)> foot_ground;
   // A sensor model applied to every reading (quantisation, noise, lag); dt since the last read.
-  std::function<void(Sensors&, double dt)> sensor_filter;
+  std::function<void(seam::Sensors&, double dt)> sensor_filter;
   std::function<void()> sensor_reset;
 };
 
-class BulletPlant : public Plant {
+class BulletPlant : public seam::Plant {
  public:
+  // What it accepts (valve duties and torques; only torques without pneumatics) and measures
+  // (angles, rates, both line pressures with pneumatics; foot contact and load), without a plant.
+  static seam::PlantInterfaces declaration(seam::PlantLayout layout, bool pneumatics);
+
   // `pm` may be null: then the plant accepts only torques. `ground` shapes are owned by the caller.
   BulletPlant(const model::Model& model, const pneumatics::PneumaticModel* pm, const RobotDynamics& rd, BulletPlantOptions options,
-              const std::vector<GroundPiece>& ground, Clock clock);
+              const std::vector<GroundPiece>& ground, seam::Clock clock);
   ~BulletPlant() override;
-
-  InterfaceSet accepts(int joint) const override;
 
   // A new initial state (joint angles, body pose, line pressures), then reset() to it.
   void restart_from(std::vector<double> q, const Eigen::Isometry3d& body, std::vector<double> gauge);
@@ -72,21 +67,21 @@ class BulletPlant : public Plant {
   // Ground truth, for the recorder and the metrics.
   const BulletWorld& world() const { return *world_; }
   const pneumatics::PneumaticState* pneumatic_state() const { return pm_ ? &ps_ : nullptr; }
-  const std::vector<ContactEvent>& contact_events() const { return events_; }
+  const std::vector<seam::ContactEvent>& contact_events() const { return events_; }
   double air_used_kg() const { return air_used_; }
   std::span<const double> joint_torques() const { return tau_; }  // last step's total [N m]
   const std::vector<char>& feet_touching() const;
   const std::vector<double>& foot_normal_forces() const;  // [N] per leg
 
  protected:
-  void do_read(Sensors& out) override;
-  void do_write(const Commands& cmd) override;
-  Ticks do_advance(Ticks n) override;
-  void do_safe_state(SafeStateMode mode) override;
+  void do_read(seam::Sensors& out) override;
+  void do_write(const seam::Commands& cmd) override;
+  seam::Ticks do_advance(seam::Ticks n) override;
+  void do_safe_state(seam::SafeStateMode mode) override;
   void do_reset() override;
 
  private:
-  bool check_divergence(Ticks at);
+  bool check_divergence(seam::Ticks at);
   void track_contacts(double t);
 
   const pneumatics::PneumaticModel* pm_;
@@ -99,7 +94,7 @@ class BulletPlant : public Plant {
   std::vector<char> foot_touch_ext_;  // the external ground model's readings
   std::vector<double> foot_load_ext_;
   std::vector<char> part_on_, part_now_;  // per link + 1 (index 0: the body): last step, this step
-  std::vector<ContactEvent> events_;
+  std::vector<seam::ContactEvent> events_;
   double air_used_ = 0;
   double last_read_ = 0;
   std::vector<Eigen::Vector3d> com_prev_;

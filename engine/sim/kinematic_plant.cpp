@@ -6,8 +6,13 @@
 
 namespace blaberus::sim {
 
-KinematicPlant::KinematicPlant(PlantLayout layout, Clock clock, KinematicPlantOptions options)
-    : Plant("kinematic", std::move(layout), clock), o_(std::move(options)) {
+seam::PlantInterfaces KinematicPlant::declaration(seam::PlantLayout layout) {
+  return seam::PlantInterfaces::uniform("kinematic", std::move(layout), seam::CommandInterface::Position,
+                                        seam::JointSensor::Angle | seam::JointSensor::Velocity, {});
+}
+
+KinematicPlant::KinematicPlant(seam::PlantLayout layout, seam::Clock clock, KinematicPlantOptions options)
+    : Plant(declaration(std::move(layout)), clock), o_(std::move(options)) {
   if (!o_.initial.empty() && static_cast<int>(o_.initial.size()) != this->layout().joint_count())
     throw InputError("kinematic plant: " + std::to_string(o_.initial.size()) + " initial angles for " +
                      std::to_string(this->layout().joint_count()) + " joints");
@@ -24,14 +29,14 @@ void KinematicPlant::do_reset() {
   pending_.clear();
 }
 
-void KinematicPlant::do_read(Sensors& out) {
+void KinematicPlant::do_read(seam::Sensors& out) {
   for (int j = 0; j < out.joint_count(); ++j) {
     out.joint(j).angle = angle_[static_cast<std::size_t>(j)];
     out.joint(j).velocity = rate_[static_cast<std::size_t>(j)];
   }
 }
 
-void KinematicPlant::do_write(const Commands& cmd) {
+void KinematicPlant::do_write(const seam::Commands& cmd) {
   if (o_.delay == 0) {
     for (int j = 0; j < cmd.joint_count(); ++j) target_[static_cast<std::size_t>(j)] = cmd.joint(j).position;
     has_target_ = true;
@@ -42,7 +47,7 @@ void KinematicPlant::do_write(const Commands& cmd) {
   pending_.push_back(std::move(p));
 }
 
-void KinematicPlant::follow(Ticks n) {
+void KinematicPlant::follow(seam::Ticks n) {
   if (n <= 0 || !has_target_) return;
   const double dt = clock().tick_seconds() * static_cast<double>(n);
   // Exact solution of the lag over a span with a constant target.
@@ -54,11 +59,11 @@ void KinematicPlant::follow(Ticks n) {
   }
 }
 
-Ticks KinematicPlant::do_advance(Ticks n) {
-  Ticks t = now();
-  const Ticks end = now() + n;
+seam::Ticks KinematicPlant::do_advance(seam::Ticks n) {
+  seam::Ticks t = now();
+  const seam::Ticks end = now() + n;
   while (t < end) {
-    Ticks until = end;
+    seam::Ticks until = end;
     if (!pending_.empty() && pending_.front().at > t && pending_.front().at < end) until = pending_.front().at;
     if (!pending_.empty() && pending_.front().at <= t) until = t;
     follow(until - t);
@@ -70,12 +75,6 @@ Ticks KinematicPlant::do_advance(Ticks n) {
     }
   }
   return n;
-}
-
-PlantLayout layout_of(const model::Model& model) {
-  std::vector<LegSpec> legs;
-  for (const auto& l : model.legs) legs.push_back(LegSpec{l.name, l.joints});
-  return make_layout(legs);
 }
 
 }  // namespace blaberus::sim

@@ -65,7 +65,7 @@ double SensorModel::read(Channel& c, double value, double noise, double alpha) {
   return c.lo + std::round((x - c.lo) / c.step) * c.step;
 }
 
-void SensorModel::apply(Sensors& s, double dt) {
+void SensorModel::apply(seam::Sensors& s, double dt) {
   if (!cfg_.enabled) return;
   if (static_cast<std::size_t>(s.joint_count()) != angles_.size())
     throw RunError(fmt::format("sensor model made for {} joints applied to readings of {}", angles_.size(), s.joint_count()));
@@ -73,11 +73,11 @@ void SensorModel::apply(Sensors& s, double dt) {
   // Exact discretisation of the first-order lag, so the response does not depend on dt.
   const double alpha = cfg_.lag.si > 0 ? -std::expm1(-dt / cfg_.lag.si) : 1.0;
   for (int j = 0; j < s.joint_count(); ++j) {
-    JointSensors& js = s.joint(j);
+    seam::JointSensors& js = s.joint(j);
     Channel& a = angles_[static_cast<std::size_t>(j)];
     if (js.angle) js.angle = read(a, *js.angle, cfg_.angle_noise.si, alpha);
     else a.primed = false;  // a reading that comes back starts afresh
-    for (Muscle m : {Muscle::Flexor, Muscle::Extensor}) {
+    for (seam::Muscle m : {seam::Muscle::Flexor, seam::Muscle::Extensor}) {
       Channel& c = pressures_[static_cast<std::size_t>(j)][static_cast<std::size_t>(m)];
       auto& p = js.pressure(m);
       if (p) p = read(c, *p, cfg_.pressure_noise.si, alpha);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "dsl/sensor_config.h"
-#include "sim/sensors.h"
+#include "seam/sensors.h"
 
 namespace blaberus::sim {
 
@@ -32,7 +32,7 @@ class SensorModel {
   // previous call [s]; the first call after construction or reset() starts each filter at its
   // reading. Leaves `s` untouched when the model is disabled. Throws RunError if `s` has another
   // number of joints or dt is negative or not finite (a bug in the caller).
-  void apply(Sensors& s, double dt);
+  void apply(seam::Sensors& s, double dt);
 
   double angle_resolution(int joint) const;                // [rad] per count
   double pressure_resolution() const { return pressure_step_; }  // [Pa] per count

@@ -3,68 +3,58 @@
 // and the muscle fills from a regulator at each of several pressures, lifting the mass.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "plot/figure.h"
+#include "seam/run_loop.h"
+#include "sim/muscle_rig_plant.h"
 #include "tasks/figure_formats.h"
-#include "tasks/pneumatic_setup.h"
+#include "assemble/scenario_pneumatics.h"
+#include "record/columns_csv.h"
 #include "tasks/task.h"
 
 namespace blaberus::tasks {
 namespace {
-
-constexpr double kG = 9.80665;
 
 struct RigRun {
   double supply_gauge = 0;
   std::vector<double> t, length_mm, p_kpa, h;
 };
 
+// One supply pressure on the rig: the inlet commanded fully open from t = 0 (the outlet closed),
+// sampled every actuator_test_rig.sample.
 RigRun run_rig(const dsl::LoadedScenario& loaded, const pneumatics::MuscleType& type, double supply_gauge) {
   const auto& cfg = loaded.scenario.actuator_test_rig;
   const auto& pc = *loaded.scenario.robot.pneumatics;
-  const auto kind = loaded.scenario.pneumatics.force_model;
-  const pneumatics::FlowLaw law{pc.valves.flow_model, pc.valves.area_flow_coefficient.si, pc.valves.sonic_conductance.si, pc.valves.critical_ratio};
-  const pneumatics::ValveTiming timing{pc.pwm_period.si, pc.valves.open_delay.si, pc.valves.close_delay.si};
-  const double n = pc.polytropic_exponent, T = pc.temperature.si, atm = pc.atmosphere_absolute.si;
-  const double ps = atm + supply_gauge;
-  const double l0 = cfg.nominal_length.si, M = cfg.load.si, c = cfg.damping.si, dt = loaded.scenario.pneumatics.substep.si;
-  // At rest the unpressurised muscle carries the mass on its stretch end stop.
-  double h = type.stretch_stiffness > 0 ? -type.max_stretch - M * kG / type.stretch_stiffness : -type.max_stretch;
-  double l = l0 * (1 - h), ldot = 0;
-  pneumatics::Chamber ch{atm, 0, pneumatics::muscle_volume(type, l0, h) + type.fitting_volume};
-  ch.m = ch.p * ch.v / (pneumatics::kGasConstantAir * T);
-  pneumatics::ValveState inlet;
+  sim::MuscleRigOptions o;
+  o.muscle = type;
+  o.rest_length = cfg.nominal_length.si;
+  o.force_model = loaded.scenario.pneumatics.force_model;
+  o.gas = {{pc.valves.flow_model, pc.valves.area_flow_coefficient.si, pc.valves.sonic_conductance.si, pc.valves.critical_ratio},
+           pc.temperature.si, pc.atmosphere_absolute.si, pc.polytropic_exponent};
+  o.timing = {pc.pwm_period.si, pc.valves.open_delay.si, pc.valves.close_delay.si};
+  o.supply_absolute = pc.atmosphere_absolute.si + supply_gauge;
+  o.load = cfg.load.si;
+  o.damping = cfg.damping.si;
+  o.substep = loaded.scenario.pneumatics.substep.si;
+  sim::MuscleRigPlant rig(o);
   RigRun r;
   r.supply_gauge = supply_gauge;
-  const auto steps = static_cast<long>(std::ceil(cfg.duration.si / dt));
-  const long every = std::max(1L, static_cast<long>(std::llround(cfg.sample.si / dt)));
-  for (long i = 0; i <= steps; ++i) {
-    const double t = static_cast<double>(i) * dt;
-    if (i % every == 0) {
-      r.t.push_back(t);
-      r.length_mm.push_back(l * 1e3);
-      r.p_kpa.push_back((ch.p - atm) / 1e3);
-      r.h.push_back(h);
-    }
-    pneumatics::update_valve(inlet, true, t, timing);
-    const double v_new = pneumatics::muscle_volume(type, l0, h) + type.fitting_volume;
-    double dm = 0;
-    if (inlet.open) {
-      const double p_vol = ch.p * std::pow(ch.v / v_new, n);
-      const double tc = ch.p * ch.v / (ch.m * pneumatics::kGasConstantAir);
-      dm = pneumatics::mass_flow(law, ps, T, p_vol, tc) * dt;
-      const double eq = (ps - p_vol) * v_new / (n * pneumatics::kGasConstantAir * T);
-      dm = eq >= 0 ? std::min(dm, eq) : std::max(dm, eq);
-    }
-    pneumatics::update_chamber(ch, v_new, dm, T, n);
-    const double f = pneumatics::muscle_force(type, kind, ch.p - atm, h);
-    // The mass hangs below: the length grows with gravity and shrinks with tension.
-    const double lddot = kG - f / M - c / M * ldot;
-    ldot += lddot * dt;
-    l += ldot * dt;
-    h = (l0 - l) / l0;
-  }
+  const auto every = std::max<seam::Ticks>(1, std::llround(cfg.sample.si / o.substep));
+  const auto open_inlet = [](const seam::Sensors&, seam::Commands& cmd) { cmd.set_duties(0, {1.0, 0.0, 0.0, 0.0}); };
+  const auto sample = [&](const seam::StepView& v) {
+    r.t.push_back(rig.seconds_at(v.time.ticks));
+    r.length_mm.push_back(rig.length() * 1e3);
+    r.p_kpa.push_back(rig.gauge_pressure() / 1e3);
+    r.h.push_back(rig.contraction());
+  };
+  seam::RunLoop loop(rig, rig.clock().rate_from_ticks("actuator_test_rig.sample", every));
+  seam::RunOptions ro;
+  // Samples up to the first substep at or after the duration, inclusive.
+  ro.duration = static_cast<seam::Ticks>(std::ceil(cfg.duration.si / o.substep)) + 1;
+  const auto result = loop.run(ro, open_inlet, sample);
+  if (!result.ok()) throw RunError("the actuator test rig stopped: " + result.summary());
   return r;
 }
 
@@ -78,17 +68,17 @@ double time_to_fraction(const std::vector<double>& t, const std::vector<double>&
 
 }  // namespace
 
-void validate_actuator_rig(const dsl::LoadedScenario& loaded) {
+void validate_actuator_rig(const dsl::LoadedScenario& loaded, const model::Model&) {
   const auto& cfg = loaded.scenario.actuator_test_rig;
-  (void)scenario_muscle_type(loaded, "actuator_test_rig.muscle_type", cfg.muscle_type);
+  (void)assemble::scenario_muscle_type(loaded, "actuator_test_rig.muscle_type", cfg.muscle_type);
   if (cfg.supply_pressures_gauge.empty())
-    throw InputError(source_of(loaded, "actuator_test_rig.supply_pressures_gauge"), "actuator_test_rig.supply_pressures_gauge", "no supply pressures to run");
+    throw InputError(dsl::source_of(loaded, "actuator_test_rig.supply_pressures_gauge"), "actuator_test_rig.supply_pressures_gauge", "no supply pressures to run");
 }
 
 bool run_actuator_rig(TaskContext& ctx) {
   const auto& loaded = ctx.loaded;
   const auto& cfg = loaded.scenario.actuator_test_rig;
-  const auto type = scenario_muscle_type(loaded, "actuator_test_rig.muscle_type", cfg.muscle_type);
+  const auto type = assemble::scenario_muscle_type(loaded, "actuator_test_rig.muscle_type", cfg.muscle_type);
   std::vector<RigRun> runs;
   for (std::size_t i = 0; i < cfg.supply_pressures_gauge.size(); ++i) {
     ctx.progress.update("rig", i, cfg.supply_pressures_gauge.size());
@@ -106,7 +96,7 @@ bool run_actuator_rig(TaskContext& ctx) {
     cols.push_back(&r.length_mm);
     cols.push_back(&r.p_kpa);
   }
-  write_columns_csv(ctx.run.file("signals.csv"), header, cols);
+  record::write_columns_csv(ctx.run.file("signals.csv"), header, cols);
 
   const auto formats = figure_formats(loaded.scenario.output);
   plot::Figure fl, fp;

@@ -8,7 +8,8 @@
 #include "pneumatics/force_map.h"
 #include "plot/figure.h"
 #include "tasks/figure_formats.h"
-#include "tasks/pneumatic_setup.h"
+#include "assemble/scenario_pneumatics.h"
+#include "record/columns_csv.h"
 #include "tasks/task.h"
 
 namespace blaberus::tasks {
@@ -16,21 +17,21 @@ namespace {
 
 pneumatics::ForceMap load_map(const dsl::LoadedScenario& loaded) {
   const auto& cfg = loaded.scenario.muscle_force_map;
-  const auto path = path_from_key(loaded, "muscle_force_map.data", cfg.data);
+  const auto path = dsl::path_from_key(loaded, "muscle_force_map.data", cfg.data);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(source_of(loaded, "muscle_force_map.data"), "muscle_force_map.data", "force map file '" + path.string() + "' not found",
+    throw InputError(dsl::source_of(loaded, "muscle_force_map.data"), "muscle_force_map.data", "force map file '" + path.string() + "' not found",
                      "the path is relative to the file that names it");
   return pneumatics::read_force_map(path, cfg.nominal_length.si);
 }
 
 }  // namespace
 
-void validate_force_map(const dsl::LoadedScenario& loaded) {
+void validate_force_map(const dsl::LoadedScenario& loaded, const model::Model&) {
   const auto& cfg = loaded.scenario.muscle_force_map;
-  const auto type = scenario_muscle_type(loaded, "muscle_force_map.muscle_type", cfg.muscle_type);
+  const auto type = assemble::scenario_muscle_type(loaded, "muscle_force_map.muscle_type", cfg.muscle_type);
   if (!type.has_sarosi)
-    throw InputError(source_of(loaded, "robot.pneumatics.muscle_types." + cfg.muscle_type), "robot.pneumatics.muscle_types." + cfg.muscle_type,
+    throw InputError(dsl::source_of(loaded, "robot.pneumatics.muscle_types." + cfg.muscle_type), "robot.pneumatics.muscle_types." + cfg.muscle_type,
                      "the muscle type has no sarosi coefficients to draw", "fit them with `blaberus pneumatics fit`");
   (void)load_map(loaded);
 }
@@ -38,7 +39,7 @@ void validate_force_map(const dsl::LoadedScenario& loaded) {
 bool run_force_map(TaskContext& ctx) {
   const auto& loaded = ctx.loaded;
   const auto& cfg = loaded.scenario.muscle_force_map;
-  const auto type = scenario_muscle_type(loaded, "muscle_force_map.muscle_type", cfg.muscle_type);
+  const auto type = assemble::scenario_muscle_type(loaded, "muscle_force_map.muscle_type", cfg.muscle_type);
   const auto map = load_map(loaded);
   const auto pressures = map.pressures();
   const dsl::ForceModelKind kinds[] = {dsl::ForceModelKind::TonduLopez, dsl::ForceModelKind::Sarosi};
@@ -93,7 +94,7 @@ bool run_force_map(TaskContext& ctx) {
     figures.push_back(std::filesystem::path("figures") / (stem + ".png"));
   }
   ctx.progress.finish();
-  write_columns_csv(ctx.run.file("force_curves.csv"), {"model (0 tondu_lopez, 1 sarosi)", "p_gauge [kPa]", "h [1]", "force [N]"},
+  record::write_columns_csv(ctx.run.file("force_curves.csv"), {"model (0 tondu_lopez, 1 sarosi)", "p_gauge [kPa]", "h [1]", "force [N]"},
                     {&c_model, &c_p, &c_h, &c_f});
   ctx.run.write_metrics(metrics);
   record::Report rep;

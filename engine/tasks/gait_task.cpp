@@ -5,19 +5,67 @@
 
 #include <cmath>
 
+#include "analysis/gait_metrics.h"
+#include "assemble/controller_run.h"
+#include "assemble/ik_setup.h"
 #include "common/atomic_file.h"
-#include "gait/metrics.h"
 #include "plot/figure.h"
-#include "record/signal_files.h"
+#include "record/signal_scheme.h"
 #include "tasks/figure_formats.h"
 #include "tasks/footfall_figure.h"
-#include "tasks/gait_sim.h"
-#include "tasks/ik_support.h"
+#include "tasks/task.h"
 
 namespace blaberus::tasks {
 namespace {
 
 constexpr double kIn = 0.0254;
+
+// What the gait analysis reads of a run: the controller's gait events and Cruse counters, and
+// the recorded foot targets, measured feet and PEP targets.
+struct GaitRun {
+  seam::RunResult run;
+  std::vector<gait::GaitEvent> events;
+  std::vector<std::int64_t> clamps, held;  // per leg: PEP clamp events, ticks held at the workspace edge
+  std::vector<double> t;                   // log times [s]
+  std::vector<std::vector<double>> pep;    // [leg][sample] PEP target x [m]
+  std::vector<std::vector<Eigen::Vector3d>> target, foot;  // [leg][sample] commanded and measured foot [m]
+  std::int64_t ik_off_target = 0;
+  double end_time = 0;
+};
+
+GaitRun gait_run(const assemble::ControllerRun& run, const seam::RunResult& result, const model::Model& model) {
+  GaitRun r;
+  r.run = result;
+  const auto& ctl = run.controller();
+  r.events = ctl.gait().events();
+  r.ik_off_target = ctl.ik_off_target();
+  r.end_time = run.plant_seconds();
+  const gait::CruseGait* cruse = ctl.cruse();
+  for (int l = 0; l < static_cast<int>(model.legs.size()); ++l) {
+    r.clamps.push_back(cruse ? cruse->clamp_count(l) : 0);
+    r.held.push_back(cruse ? cruse->held_ticks(l) : 0);
+  }
+  const auto& mem = run.memory();
+  const auto col = [&](const std::string& leg, const std::string& q) -> const std::vector<double>& {
+    const auto* c = mem.find(record::leg_signal(leg, q));
+    if (!c) throw RunError("the gait run did not record " + record::leg_signal(leg, q));
+    return c->v;
+  };
+  for (const auto& leg : model.legs) {
+    const auto& tx = col(leg.name, "target.x");
+    if (r.t.empty()) r.t = *mem.find(record::leg_signal(leg.name, "target.x"))->t;
+    const auto &ty = col(leg.name, "target.y"), &tz = col(leg.name, "target.z");
+    const auto &fx = col(leg.name, "foot.x"), &fy = col(leg.name, "foot.y"), &fz = col(leg.name, "foot.z");
+    r.pep.push_back(col(leg.name, "pep_target"));
+    auto& target = r.target.emplace_back();
+    auto& foot = r.foot.emplace_back();
+    for (std::size_t k = 0; k < tx.size(); ++k) {
+      target.emplace_back(tx[k], ty[k], tz[k]);
+      foot.emplace_back(fx[k], fy[k], fz[k]);
+    }
+  }
+  return r;
+}
 
 void write_events_csv(const std::filesystem::path& path, const model::Model& model, const std::vector<gait::GaitEvent>& events) {
   AtomicOutput out(path);
@@ -30,7 +78,7 @@ void write_events_csv(const std::filesystem::path& path, const model::Model& mod
 
 // Swing phases of each leg from its lift-off and touch-down events; a touch-down first means
 // the leg started in swing at t = 0.
-std::vector<TimeSpans> swing_spans(const model::Model& model, const GaitSimResult& r) {
+std::vector<TimeSpans> swing_spans(const model::Model& model, const GaitRun& r) {
   std::vector<TimeSpans> swing(model.legs.size());
   for (std::size_t l = 0; l < model.legs.size(); ++l) {
     std::optional<double> up;
@@ -49,7 +97,7 @@ std::vector<TimeSpans> swing_spans(const model::Model& model, const GaitSimResul
   return swing;
 }
 
-plot::MultiFigure foot_paths(const model::Model& model, const GaitSimResult& r) {
+plot::MultiFigure foot_paths(const model::Model& model, const GaitRun& r) {
   plot::MultiFigure m;
   m.title = "Foot paths relative to the BC joints (side view): commanded and measured";
   m.height_px = 1900;
@@ -76,7 +124,7 @@ plot::MultiFigure foot_paths(const model::Model& model, const GaitSimResult& r) 
   return m;
 }
 
-plot::Figure pep_traces(const model::Model& model, const GaitSimResult& r) {
+plot::Figure pep_traces(const model::Model& model, const GaitRun& r) {
   plot::Figure f;
   f.title = "PEP targets (nominal PEP shifted by the summed influences, clamped)";
   f.xlabel = "t [s]";
@@ -97,7 +145,7 @@ void validate_gait(const dsl::LoadedScenario& loaded, const model::Model& model)
   const auto& g = loaded.scenario.gait;
   std::vector<Diagnostic> diags;
   auto bad = [&](const std::string& key, const std::string& msg, const std::string& hint) {
-    diags.push_back({source_of(loaded, key), key, msg, hint});
+    diags.push_back({dsl::source_of(loaded, key), key, msg, hint});
   };
   if (!g.cruse.initial_phases.empty() && g.cruse.initial_phases.size() != model.legs.size())
     bad("gait.cruse.initial_phases", fmt::format("{} phases given for {} legs", g.cruse.initial_phases.size(), model.legs.size()),
@@ -113,36 +161,33 @@ void validate_gait(const dsl::LoadedScenario& loaded, const model::Model& model)
   const double ratio = g.control_rate.si / g.log_rate.si;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1)
     bad("gait.log_rate", "the log rate does not divide the control rate", "e.g. control 1 kHz, log 100 Hz");
-  const double delay_ticks = g.plant.delay.si * g.control_rate.si;
-  if (std::abs(delay_ticks - std::round(delay_ticks)) > 1e-6)
-    bad("gait.plant.delay", "the delay is not a whole number of control periods", "");
+  if (loaded.scenario.backend != dsl::BackendKind::Kinematic)
+    bad("backend", "the gait task runs on the kinematic plant", "backend: kinematic; for dynamics use task: walking");
   std::vector<std::string> legs;
   for (const auto& l : model.legs) legs.push_back(l.name);
-  check_ik_config(loaded, model, legs, diags);
+  assemble::check_ik_config(loaded, model, legs, diags);
   if (!diags.empty()) throw InputError(std::move(diags));
-  (void)plan_gait(loaded, model);  // the workspace check: InputError before a run folder exists
+  assemble::backend_for(loaded).validate(loaded, model);
+  (void)assemble::plan_gait(loaded, model);  // the workspace check: InputError before a run folder exists
 }
 
 bool run_gait(TaskContext& ctx) {
   const auto& s = ctx.loaded.scenario;
   const auto& model = ctx.model;
   ctx.progress.update("checking foot paths", 0, 1);
-  const GaitPlan plan = plan_gait(ctx.loaded, model);
+  const assemble::GaitPlan plan = assemble::plan_gait(ctx.loaded, model);
   ctx.progress.finish();
   // Warnings go to the report (and stderr), they do not stop the run.
   for (const auto& w : plan.report.warnings) fmt::print(stderr, "warning: {} (inside the workspace margin)\n", w.str());
 
   record::SignalRegistry registry;
-  record::attach_signal_files(registry, ctx.run.dir(),
-                              {.csv = s.output.signals == dsl::SignalFormat::Csv, .hdf5 = s.output.signals == dsl::SignalFormat::Hdf5});
-  GaitSimOptions opt;
-  opt.registry = &registry;
-  opt.stop = &ctx.stop;
-  const GaitSimResult r = simulate_gait(ctx.loaded, model, plan, opt);
-  registry.close();
+  const int decimation = static_cast<int>(std::llround(s.gait.control_rate.si / s.gait.log_rate.si));
+  assemble::ControllerRun run(ctx.loaded, model, plan, registry, {decimation, {"leg.**"}, ctx.run.dir(), s.output.signals});
+  const auto result = run.run({.duration = s.gait.duration.si, .duration_key = "gait.duration", .stop = &ctx.stop, .folder = &ctx.run});
+  const GaitRun r = gait_run(run, result, model);
   write_events_csv(ctx.run.file("gait_events.csv"), model, r.events);
 
-  const auto gm = gait::gait_metrics(r.events, static_cast<int>(model.legs.size()), s.gait.settle_threshold, r.end_time);
+  const auto gm = analysis::gait_metrics(r.events, static_cast<int>(model.legs.size()), s.gait.settle_threshold, r.end_time);
   const bool tripod = s.gait.generator == dsl::GaitGenerator::Tripod;
   std::vector<record::Metric> metrics;
   for (std::size_t l = 0; l < model.legs.size(); ++l) {
@@ -152,7 +197,7 @@ bool run_gait(TaskContext& ctx) {
     metrics.push_back({n + " duty factor", lm.duty_factor, "", tripod ? "0.5 (fig. 33)" : ""});
     metrics.push_back({n + " stance length", lm.stance_length / kIn, "in", ""});
     metrics.push_back({n + " steps per RF cycle", lm.steps_per_cycle, "", ""});
-    metrics.push_back({n + " phase lag behind RF", lm.phase_lag, "cycles", fmt::format("{} (tripod)", gait::tripod_phase(static_cast<int>(l)))});
+    metrics.push_back({n + " phase lag behind RF", lm.phase_lag, "cycles", fmt::format("{} (tripod)", analysis::tripod_phase(static_cast<int>(l)))});
     metrics.push_back({n + " PEP clamps", static_cast<double>(r.clamps[l]), "", ""});
     metrics.push_back({n + " ticks held at the workspace edge", static_cast<double>(r.held[l]), "", ""});
   }
@@ -174,6 +219,7 @@ bool run_gait(TaskContext& ctx) {
   record::Report rep;
   rep.title = fmt::format("Gait: {} ({})", s.name, tripod ? "pre-planned tripod" : "Cruse network");
   std::string summary = r.run.summary() + ".";
+  if (const auto note = run.recording_note(); !note.empty()) summary += " " + note;
   if (!plan.report.warnings.empty()) {
     summary += " Path points inside the workspace margin:";
     for (const auto& w : plan.report.warnings) summary += "\n- " + w.str();
@@ -183,7 +229,7 @@ bool run_gait(TaskContext& ctx) {
   rep.metrics = metrics;
   rep.figures = {"figures/footfall.png", "figures/foot_paths.png", "figures/pep_targets.png"};
   ctx.run.write_report(rep);
-  return r.run.status != sim::RunStatus::Interrupted;
+  return r.run.status != seam::RunStatus::Interrupted;
 }
 
 }  // namespace blaberus::tasks

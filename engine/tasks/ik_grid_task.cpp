@@ -2,6 +2,7 @@
 // leg's box of foot targets is solved by MMP from mid-range; the CSV keeps every target's status.
 #include <fmt/format.h>
 
+#include "assemble/ik_setup.h"
 #include "tasks/ik_support.h"
 
 namespace blaberus::tasks {
@@ -9,18 +10,18 @@ namespace blaberus::tasks {
 void validate_ik_grid(const dsl::LoadedScenario& loaded, const model::Model& model) {
   const auto& g = loaded.scenario.ik_grid;
   std::vector<Diagnostic> diags;
-  if (g.legs.empty()) diags.push_back({source_of(loaded, "ik_grid.legs"), "ik_grid.legs", "no legs to solve", ""});
+  if (g.legs.empty()) diags.push_back({dsl::source_of(loaded, "ik_grid.legs"), "ik_grid.legs", "no legs to solve", ""});
   for (std::size_t i = 0; i < g.legs.size(); ++i)
     if (!model.find_leg(g.legs[i]))
-      diags.push_back({source_of(loaded, fmt::format("ik_grid.legs[{}]", i)), "ik_grid.legs", "unknown leg '" + g.legs[i] + "'",
+      diags.push_back({dsl::source_of(loaded, fmt::format("ik_grid.legs[{}]", i)), "ik_grid.legs", "unknown leg '" + g.legs[i] + "'",
                        "legs are RF, RM, RR, LF, LM, LR"});
   for (const auto& [type, box] : g.boxes) {
     const std::string key = "ik_grid.boxes." + type;
     if (type != "front" && type != "middle" && type != "rear")
-      diags.push_back({source_of(loaded, key), key, "unknown leg type '" + type + "'", "leg types are front, middle, rear"});
+      diags.push_back({dsl::source_of(loaded, key), key, "unknown leg type '" + type + "'", "leg types are front, middle, rear"});
     check_grid_box(loaded, box, key, diags);
   }
-  check_ik_config(loaded, model, g.legs, diags);
+  assemble::check_ik_config(loaded, model, g.legs, diags);
   if (!diags.empty()) throw InputError(std::move(diags));
 }
 
@@ -33,7 +34,7 @@ bool run_ik_grid(TaskContext& ctx) {
     const auto& leg = ctx.model.leg(name);
     auto it = g.boxes.find(leg.type);
     const dsl::GridBoxConfig cfg = it != g.boxes.end() ? it->second : default_grid_box(leg.type);
-    const auto grid = ik::solve_grid(leg, grid_box(cfg), mmp_options(ctx.loaded.scenario.ik.mmp, leg), &ctx.stop,
+    const auto grid = ik::solve_grid(leg, grid_box(cfg), assemble::mmp_options(ctx.loaded.scenario.ik.mmp, leg), &ctx.stop,
                                      [&](std::size_t d, std::size_t t) { ctx.progress.update("ik grid " + name, d, t); });
     ctx.progress.finish();
     if (ctx.stop) return false;

@@ -5,6 +5,7 @@
 
 #include "common/version.h"
 #include "ik/training.h"
+#include "assemble/ik_setup.h"
 #include "tasks/ik_support.h"
 
 namespace blaberus::tasks {
@@ -15,7 +16,7 @@ int seed_hidden_size(const std::string& type) { return type == "front" ? 15 : ty
 }  // namespace
 
 std::filesystem::path ik_train_install_path(const dsl::LoadedScenario& loaded) {
-  return path_from(loaded, "ik_train.weights_out", loaded.scenario.ik_train.weights_out);
+  return dsl::path_from_key(loaded, "ik_train.weights_out", loaded.scenario.ik_train.weights_out);
 }
 
 void validate_ik_train(const dsl::LoadedScenario& loaded, const model::Model& model) {
@@ -23,24 +24,24 @@ void validate_ik_train(const dsl::LoadedScenario& loaded, const model::Model& mo
   std::vector<Diagnostic> diags;
   const auto* leg = model.find_leg(t.leg);
   if (!leg || leg->side != model::Side::Right)
-    diags.push_back({source_of(loaded, "ik_train.leg"), "ik_train.leg", "'" + t.leg + "' is not a right-side leg of this robot",
+    diags.push_back({dsl::source_of(loaded, "ik_train.leg"), "ik_train.leg", "'" + t.leg + "' is not a right-side leg of this robot",
                      "networks are trained for RF, RM or RR; left legs use them mirrored"});
   const std::size_t before = diags.size();
   check_grid_box(loaded, t.box, "ik_train.box", diags);
   if (diags.size() == before) {
     const auto n = ik::grid_targets(grid_box(t.box)).size();
-    if (n < 50) diags.push_back({source_of(loaded, "ik_train.box"), "ik_train.box", fmt::format("the box has only {} grid points", n), "use a larger box or a smaller spacing"});
+    if (n < 50) diags.push_back({dsl::source_of(loaded, "ik_train.box"), "ik_train.box", fmt::format("the box has only {} grid points", n), "use a larger box or a smaller spacing"});
   }
   if (t.weights_out.empty())
-    diags.push_back({source_of(loaded, "ik_train"), "ik_train.weights_out", "no weights_out file named", "e.g. weights_out: ik/robot5_front.json"});
-  check_ik_config(loaded, model, {t.leg}, diags);
+    diags.push_back({dsl::source_of(loaded, "ik_train"), "ik_train.weights_out", "no weights_out file named", "e.g. weights_out: ik/robot5_front.json"});
+  assemble::check_ik_config(loaded, model, {t.leg}, diags);
   if (!diags.empty()) throw InputError(std::move(diags));
 }
 
 bool run_ik_train(TaskContext& ctx) {
   const auto& t = ctx.loaded.scenario.ik_train;
   const auto& leg = ctx.model.leg(t.leg);
-  const auto mmp = mmp_options(ctx.loaded.scenario.ik.mmp, leg);
+  const auto mmp = assemble::mmp_options(ctx.loaded.scenario.ik.mmp, leg);
   const auto grid = ik::solve_grid(leg, grid_box(t.box), mmp, &ctx.stop,
                                    [&](std::size_t d, std::size_t n) { ctx.progress.update("MMP grid " + t.leg, d, n); });
   ctx.progress.finish();

@@ -8,6 +8,7 @@
 #include "kinematics/forward.h"
 #include "plot/figure.h"
 #include "tasks/figure_formats.h"
+#include "assemble/ik_setup.h"
 #include "tasks/ik_support.h"
 
 namespace blaberus::tasks {
@@ -125,14 +126,14 @@ std::vector<std::filesystem::path> write_figures(TaskContext& ctx, const std::st
 
 ik::LegSolver seed_network_solver(const dsl::LoadedScenario& loaded, const model::LegModel& leg, const std::string& file) {
   const std::string key = "ik_validation.seed_networks." + leg.type;
-  const auto path = path_from(loaded, key, file);
+  const auto path = dsl::path_from_key(loaded, key, file);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(source_of(loaded, key), key, "weights file '" + file + "' not found", "looked for " + path.string());
+    throw InputError(dsl::source_of(loaded, key), key, "weights file '" + file + "' not found", "looked for " + path.string());
   auto w = ik::load_weights(path);
   // The printed networks are tied to no model or ROM set; their leg type and joints must still fit.
   if (w.leg_type != leg.type || !ik::same_joints(w, leg))
-    throw InputError(source_of(loaded, key), key, "'" + file + "' is a " + w.leg_type + "-leg network, not one for leg " + leg.name, "");
+    throw InputError(dsl::source_of(loaded, key), key, "'" + file + "' is a " + w.leg_type + "-leg network, not one for leg " + leg.name, "");
   return ik::LegSolver::network(leg, std::move(w));
 }
 
@@ -141,12 +142,12 @@ ik::LegSolver seed_network_solver(const dsl::LoadedScenario& loaded, const model
 void validate_ik_validation(const dsl::LoadedScenario& loaded, const model::Model& model) {
   const auto& v = loaded.scenario.ik_validation;
   std::vector<Diagnostic> diags;
-  if (v.legs.empty()) diags.push_back({source_of(loaded, "ik_validation.legs"), "ik_validation.legs", "no legs to validate", ""});
-  if (v.methods.empty()) diags.push_back({source_of(loaded, "ik_validation.methods"), "ik_validation.methods", "no IK methods to compare", ""});
+  if (v.legs.empty()) diags.push_back({dsl::source_of(loaded, "ik_validation.legs"), "ik_validation.legs", "no legs to validate", ""});
+  if (v.methods.empty()) diags.push_back({dsl::source_of(loaded, "ik_validation.methods"), "ik_validation.methods", "no IK methods to compare", ""});
   for (std::size_t i = 0; i < v.legs.size(); ++i) {
     const auto* leg = model.find_leg(v.legs[i]);
     if (!leg || leg->side != model::Side::Right)
-      diags.push_back({source_of(loaded, fmt::format("ik_validation.legs[{}]", i)), "ik_validation.legs",
+      diags.push_back({dsl::source_of(loaded, fmt::format("ik_validation.legs[{}]", i)), "ik_validation.legs",
                        "'" + v.legs[i] + "' is not a right-side leg of this robot", "the seed's paths are for RF, RM and RR"});
   }
   std::vector<std::string> legs;
@@ -158,13 +159,13 @@ void validate_ik_validation(const dsl::LoadedScenario& loaded, const model::Mode
       // (with ik.method nn, check_ik_config below checks them).
       for (const auto& l : legs) {
         try {
-          make_leg_solver(loaded, model, model.leg(l), dsl::IkMethod::Nn);
+          assemble::make_leg_solver(loaded, model, model.leg(l), dsl::IkMethod::Nn);
         } catch (const InputError& e) {
           diags.insert(diags.end(), e.diagnostics().begin(), e.diagnostics().end());
         }
       }
     }
-  check_ik_config(loaded, model, legs, diags);
+  assemble::check_ik_config(loaded, model, legs, diags);
   for (const auto& [type, file] : v.seed_networks) {
     bool used = false;
     for (const auto& l : legs)
@@ -177,7 +178,7 @@ void validate_ik_validation(const dsl::LoadedScenario& loaded, const model::Mode
         }
       }
     if (!used)
-      diags.push_back({source_of(loaded, "ik_validation.seed_networks." + type), "ik_validation.seed_networks." + type,
+      diags.push_back({dsl::source_of(loaded, "ik_validation.seed_networks." + type), "ik_validation.seed_networks." + type,
                        "no validated leg is of type '" + type + "'", ""});
   }
   if (!diags.empty()) throw InputError(std::move(diags));
@@ -195,7 +196,7 @@ bool run_ik_validation(TaskContext& ctx) {
     std::vector<MethodRun> runs;
     for (const auto m : v.methods) {
       const std::string mname = m == dsl::IkMethod::Nn ? "nn" : "mmp";
-      runs.push_back(run_method(mname, make_leg_solver(ctx.loaded, ctx.model, leg, m), loop));
+      runs.push_back(run_method(mname, assemble::make_leg_solver(ctx.loaded, ctx.model, leg, m), loop));
     }
     if (auto it = v.seed_networks.find(leg.type); it != v.seed_networks.end())
       runs.push_back(run_method("seed_nn", seed_network_solver(ctx.loaded, leg, it->second), loop));

@@ -6,13 +6,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <numbers>
 
 #include "control/joint_control.h"
+#include "seam/run_loop.h"
+#include "sim/joint_rig_plant.h"
 #include "record/event_log.h"
 #include "plot/figure.h"
 #include "tasks/figure_formats.h"
-#include "tasks/pneumatic_setup.h"
+#include "assemble/control_period.h"
+#include "assemble/scenario_pneumatics.h"
+#include "record/columns_csv.h"
 #include "tasks/task.h"
 
 namespace blaberus::tasks {
@@ -27,71 +32,83 @@ struct StepRun {
   std::vector<pneumatics::InterlockEvent> interlock_log;
 };
 
+// Substeps per sample: 1 ms, as the seed's step figures, to the nearest whole substep.
+seam::Ticks sample_ticks(double substep) { return std::max<seam::Ticks>(1, std::llround(1e-3 / substep)); }
+
+// Substeps per control period; InputError at joint_step.control_rate when not whole.
+seam::Ticks control_ticks(const dsl::LoadedScenario& loaded) {
+  const auto& s = loaded.scenario;
+  return assemble::control_period_ticks(loaded, "joint_step.control_rate", s.joint_step.control_rate.si, "pneumatics.substep",
+                                        s.pneumatics.substep.si, "e.g. control 100 Hz with pneumatics.substep 0.5 ms");
+}
+
 int joint_of(const dsl::LoadedScenario& loaded, const pneumatics::PneumaticModel& pm) {
   const auto& name = loaded.scenario.joint_step.joint;
   for (int j = 0; j < pm.joint_count(); ++j)
     if (pm.joints[static_cast<std::size_t>(j)].name == name) return j;
-  throw InputError(source_of(loaded, "joint_step.joint"), "joint_step.joint", "no joint named '" + name + "'", "joints are named leg.joint, e.g. RF.cf");
+  throw InputError(dsl::source_of(loaded, "joint_step.joint"), "joint_step.joint", "no joint named '" + name + "'", "joints are named leg.joint, e.g. RF.cf");
 }
 
-StepRun run_step(const dsl::LoadedScenario& loaded, const pneumatics::PneumaticModel& pm, int joint, bool reflex) {
+// The step on the joint test stand: the loop ticks at the sampling interval (1 ms, or the
+// nearest whole number of substeps, as the seed's figures), the controller acts at its own
+// control rate and holds its duties in between.
+StepRun run_step(const dsl::LoadedScenario& loaded, const model::Model& model, const pneumatics::PneumaticModel& pm, int joint, bool reflex) {
   const auto& cfg = loaded.scenario.joint_step;
-  const auto opt = scenario_pneumatic_options(loaded.scenario);
   const auto ctl = control::make_controller(loaded.scenario.joint_control, reflex, pm, &loaded.sources);
   const std::size_t nj = pm.joints.size(), j = static_cast<std::size_t>(joint);
-  std::vector<double> q(nj), qdot(nj, 0.0), tau(nj), duties(4 * nj, 0.0);
-  for (std::size_t i = 0; i < nj; ++i) q[i] = 0.5 * (pm.joints[i].rom_min + pm.joints[i].rom_max);
-  q[j] = cfg.from.si;
+  sim::JointRigOptions o;
+  o.joint = joint;
+  o.inertia = cfg.inertia.si;
+  o.damping = cfg.damping.si;
+  o.load = cfg.load.si;
+  o.pneumatic = assemble::scenario_pneumatic_options(loaded.scenario);
+  o.initial_q.resize(nj);
+  for (std::size_t i = 0; i < nj; ++i) o.initial_q[i] = 0.5 * (pm.joints[i].rom_min + pm.joints[i].rom_max);
+  o.initial_q[j] = cfg.from.si;
   // With the reflex the lines have been held at their minimum pressure before the run starts;
   // without it they start at ambient.
-  std::vector<double> p0;
   if (reflex)
-    for (const auto& l : pm.lines) p0.push_back(l.reflex_pressure_gauge);
-  auto s = pneumatics::initial_state(pm, q, p0);
+    for (const auto& l : pm.lines) o.initial_gauge.push_back(l.reflex_pressure_gauge);
   std::vector<control::JointDemand> demand(nj);
+  for (std::size_t i = 0; i < nj; ++i) demand[i].angle = o.initial_q[i];
+  sim::JointRigPlant plant(pm, seam::layout_of(model), o);
+  seam::check_compatible(control::joint_control_needs(ctl, plant.layout()), plant.interfaces());
+
+  const seam::Ticks sample = sample_ticks(o.pneumatic.substep), control_period = control_ticks(loaded);
+  const seam::Ticks loop_period = std::gcd(sample, control_period);
+  // Demands on the substep grid (ticks x substep), the stand's own time.
+  const auto demand_at = [&](seam::Ticks t) { return plant.seconds_at(t) < cfg.step_time.si ? cfg.from.si : cfg.to.si; };
   std::vector<control::JointFeedback> fb(nj);
-  for (std::size_t i = 0; i < nj; ++i) demand[i].angle = q[i];
-  const double dt = opt.substep, control_dt = 1.0 / cfg.control_rate.si;
-  const auto steps = static_cast<long>(std::ceil(cfg.duration.si / dt));
-  const long sample = std::max(1L, static_cast<long>(std::llround(1e-3 / dt)));
-  double next_control = 0.0;
+  std::vector<double> duties(4 * nj, 0.0);
+  const auto controller = [&](const seam::Sensors& sensors, seam::Commands& cmd) {
+    const seam::Ticks t = sensors.time.ticks;
+    if (t % control_period != 0) return;  // hold the last duties
+    demand[j].angle = demand_at(t);
+    control::feedback_from_sensors(sensors, pm, fb);
+    control::compute_duties(pm, ctl, demand, fb, duties);
+    for (std::size_t i = 0; i < nj; ++i)
+      cmd.set_duties(static_cast<int>(i), {duties[4 * i], duties[4 * i + 1], duties[4 * i + 2], duties[4 * i + 3]});
+  };
   StepRun r;
   r.reflex = reflex;
-  const double lo = pm.joints[j].rom_min, hi = pm.joints[j].rom_max;
-  for (long k = 0; k <= steps; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    demand[j].angle = t < cfg.step_time.si ? cfg.from.si : cfg.to.si;
-    if (t + 1e-12 >= next_control) {
-      pneumatics::joint_torques(pm, s, q, tau);
-      for (std::size_t i = 0; i < nj; ++i)
-        fb[i] = {q[i], qdot[i], tau[i], {pneumatics::line_gauge_pressure(pm, s, static_cast<int>(2 * i)), pneumatics::line_gauge_pressure(pm, s, static_cast<int>(2 * i + 1))}};
-      control::compute_duties(pm, ctl, demand, fb, duties);
-      pneumatics::set_duties(pm, s, duties);
-      next_control += control_dt;
-    }
-    if (k % sample == 0) {
-      r.t.push_back(t);
-      r.q_des.push_back(demand[j].angle * kDeg);
-      r.q.push_back(q[j] * kDeg);
-      r.p_flex.push_back(pneumatics::line_gauge_pressure(pm, s, static_cast<int>(2 * j)) / 1e3);
-      r.p_ext.push_back(pneumatics::line_gauge_pressure(pm, s, static_cast<int>(2 * j + 1)) / 1e3);
-      pneumatics::joint_torques(pm, s, q, tau);
-      r.tau.push_back(tau[j]);
-    }
-    // The plant step: pneumatics over the substep with the joint moving at qdot, then the joint.
-    std::vector<double> qd_only(nj, 0.0);
-    qd_only[j] = qdot[j];
-    pneumatics::advance(pm, opt, s, q, qd_only, dt, tau);
-    const double acc = (tau[j] + cfg.load.si - cfg.damping.si * qdot[j]) / cfg.inertia.si;
-    qdot[j] += acc * dt;
-    q[j] += qdot[j] * dt;
-    if (q[j] < lo || q[j] > hi) {  // the joint's mechanical stops
-      q[j] = std::clamp(q[j], lo, hi);
-      qdot[j] = 0.0;
-    }
-  }
-  r.conflicts = s.interlock_conflicts;
-  r.interlock_log = s.interlock_log;
+  const auto observe = [&](const seam::StepView& v) {
+    const seam::Ticks t = v.time.ticks;
+    if (t % sample != 0) return;
+    r.t.push_back(plant.seconds_at(t));
+    r.q_des.push_back(demand_at(t) * kDeg);
+    r.q.push_back(plant.angle() * kDeg);
+    r.p_flex.push_back(pneumatics::line_gauge_pressure(pm, plant.pneumatic_state(), static_cast<int>(2 * j)) / 1e3);
+    r.p_ext.push_back(pneumatics::line_gauge_pressure(pm, plant.pneumatic_state(), static_cast<int>(2 * j + 1)) / 1e3);
+    r.tau.push_back(plant.pneumatic_torque());
+  };
+  seam::RunLoop loop(plant, plant.clock().rate_from_ticks("sampling interval", loop_period));
+  seam::RunOptions ro;
+  // Samples at 0, dt, ..., the first substep at or after the duration, inclusive.
+  ro.duration = static_cast<seam::Ticks>(std::ceil(cfg.duration.si / o.pneumatic.substep)) + 1;
+  const auto result = loop.run(ro, controller, observe);
+  if (!result.ok()) throw RunError("the joint test stand stopped: " + result.summary());
+  r.conflicts = plant.pneumatic_state().interlock_conflicts;
+  r.interlock_log = plant.pneumatic_state().interlock_log;
   return r;
 }
 
@@ -131,31 +148,32 @@ StepMetrics step_metrics(const StepRun& r, double t_step, double to) {
 }  // namespace
 
 void validate_joint_step(const dsl::LoadedScenario& loaded, const model::Model& model) {
-  const auto pm = scenario_pneumatics(loaded, model, false);
+  const auto pm = assemble::scenario_pneumatics(loaded, model, false);
   const int j = joint_of(loaded, pm);
   (void)control::make_controller(loaded.scenario.joint_control, true, pm, &loaded.sources);
   if (loaded.scenario.joint_control.kind == dsl::JointControlKind::Torque)
-    throw InputError(source_of(loaded, "joint_control.kind"), "joint_control.kind", "joint_step steps a desired angle; torque control has no angle demand",
+    throw InputError(dsl::source_of(loaded, "joint_control.kind"), "joint_control.kind", "joint_step steps a desired angle; torque control has no angle demand",
                      "use p or pd");
   const auto& cfg = loaded.scenario.joint_step;
   const auto& act = pm.joints[static_cast<std::size_t>(j)];
   for (const auto& [key, a] : {std::pair{"joint_step.from", cfg.from.si}, std::pair{"joint_step.to", cfg.to.si}})
     if (a < act.rom_min - 1e-9 || a > act.rom_max + 1e-9)
-      throw InputError(source_of(loaded, key), key, fmt::format("{:.2f} deg is outside the ROM of {} ({:.2f}..{:.2f} deg)", a * kDeg, act.name, act.rom_min * kDeg, act.rom_max * kDeg));
-  if (cfg.from.si == cfg.to.si) throw InputError(source_of(loaded, "joint_step.to"), "joint_step.to", "the step has zero size");
+      throw InputError(dsl::source_of(loaded, key), key, fmt::format("{:.2f} deg is outside the ROM of {} ({:.2f}..{:.2f} deg)", a * kDeg, act.name, act.rom_min * kDeg, act.rom_max * kDeg));
+  if (cfg.from.si == cfg.to.si) throw InputError(dsl::source_of(loaded, "joint_step.to"), "joint_step.to", "the step has zero size");
   if (cfg.step_time.si >= cfg.duration.si)
-    throw InputError(source_of(loaded, "joint_step.step_time"), "joint_step.step_time", "the step comes after the end of the run");
+    throw InputError(dsl::source_of(loaded, "joint_step.step_time"), "joint_step.step_time", "the step comes after the end of the run");
+  (void)control_ticks(loaded);
 }
 
 bool run_joint_step(TaskContext& ctx) {
   const auto& loaded = ctx.loaded;
   const auto& cfg = loaded.scenario.joint_step;
-  const auto pm = scenario_pneumatics(loaded, ctx.model, true);
+  const auto pm = assemble::scenario_pneumatics(loaded, ctx.model, true);
   const int j = joint_of(loaded, pm);
   std::vector<StepRun> runs;
   for (const bool reflex : {false, true}) {
     ctx.progress.update("joint step", runs.size(), 2);
-    runs.push_back(run_step(loaded, pm, j, reflex));
+    runs.push_back(run_step(loaded, ctx.model, pm, j, reflex));
     if (ctx.stop) return false;
   }
   ctx.progress.finish();
@@ -167,7 +185,7 @@ bool run_joint_step(TaskContext& ctx) {
   events.close();
   const auto& a = runs[0];
   const auto& b = runs[1];
-  write_columns_csv(ctx.run.file("signals.csv"),
+  record::write_columns_csv(ctx.run.file("signals.csv"),
                     {"t [s]", "q_desired [deg]", "q_no_reflex [deg]", "q_reflex [deg]", "p_flexor_no_reflex [kPa gauge]", "p_extensor_no_reflex [kPa gauge]",
                      "p_flexor_reflex [kPa gauge]", "p_extensor_reflex [kPa gauge]", "tau_no_reflex [N*m]", "tau_reflex [N*m]"},
                     {&a.t, &a.q_des, &a.q, &b.q, &a.p_flex, &a.p_ext, &b.p_flex, &b.p_ext, &a.tau, &b.tau});

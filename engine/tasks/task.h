@@ -18,20 +18,23 @@ struct TaskContext {
   const std::atomic<bool>& stop;  // set by SIGINT; a task checks it and returns early
 };
 
-// Where `key` (or the nearest enclosing key written in a file) was written, for error
-// messages; the scenario file if none was.
-SourceLoc source_of(const dsl::LoadedScenario& loaded, const std::string& key);
-
 // The ROM set a scenario's task asks for ("" = the robot's default) and the key path that
 // names it ("workspace.rom"), for error locations.
 struct RomRequest {
   std::string set;
   std::string key;
 };
-RomRequest requested_rom(const dsl::Scenario& s);
 
-// Checks what the model compile cannot (legs named by the task exist, ...). InputError if not.
-void validate_task(const dsl::LoadedScenario& loaded, const model::Model& model);
+// One row per task kind: the ROM set it asks for, its checks before a run folder exists (what
+// the model compile cannot check: legs named by the task exist, ...), and its run. Adding a
+// task is one row (task.cpp) and its file.
+struct TaskEntry {
+  dsl::TaskKind kind;
+  RomRequest (*rom)(const dsl::Scenario& s);
+  void (*validate)(const dsl::LoadedScenario& loaded, const model::Model& model);  // InputError if not runnable
+  bool (*run)(TaskContext& ctx);  // false if it stopped early because `stop` was set
+};
+const TaskEntry& task_entry(dsl::TaskKind kind);
 
 // Compiles the scenario's model (with the ROM set its task asks for) and checks the task against
 // it: everything that can be wrong with the input, found before a run folder exists.
@@ -39,6 +42,8 @@ model::Model compile_and_validate(const dsl::LoadedScenario& loaded);
 
 // Runs the scenario's task. Returns false if it stopped early because `stop` was set.
 bool run_task(TaskContext& ctx);
+
+// The tasks' own functions, named in the table.
 
 bool run_workspace(TaskContext& ctx);
 void validate_workspace(const dsl::LoadedScenario& loaded, const model::Model& model);
@@ -51,15 +56,17 @@ void validate_ik_validation(const dsl::LoadedScenario& loaded, const model::Mode
 
 bool run_gait(TaskContext& ctx);
 bool run_walking(TaskContext& ctx);
+// The signals the walking task's metrics, figures and snapshots read back (kept in memory).
+const std::vector<std::string>& walking_analysed_signals();
 void validate_walking(const dsl::LoadedScenario& loaded, const model::Model& model);
 void validate_gait(const dsl::LoadedScenario& loaded, const model::Model& model);
 
 // Where `blaberus ik train` installs the weights.json an ik_train run writes.
 std::filesystem::path ik_train_install_path(const dsl::LoadedScenario& loaded);
 bool run_actuator_rig(TaskContext& ctx);
-void validate_actuator_rig(const dsl::LoadedScenario& loaded);
+void validate_actuator_rig(const dsl::LoadedScenario& loaded, const model::Model& model);
 bool run_force_map(TaskContext& ctx);
-void validate_force_map(const dsl::LoadedScenario& loaded);
+void validate_force_map(const dsl::LoadedScenario& loaded, const model::Model& model);
 bool run_joint_step(TaskContext& ctx);
 void validate_joint_step(const dsl::LoadedScenario& loaded, const model::Model& model);
 

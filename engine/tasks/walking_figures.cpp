@@ -5,10 +5,12 @@
 
 #include "common/errors.h"
 #include "tasks/footfall_figure.h"
-#include "tasks/walking_metrics.h"
+#include "tasks/walking_figures.h"
 
 namespace blaberus::tasks {
 namespace {
+
+using analysis::WalkingTrace;
 
 constexpr double kIn = 0.0254;
 constexpr double kDeg = 180.0 / std::numbers::pi;

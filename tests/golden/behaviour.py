@@ -67,6 +67,15 @@ RENAMED = [
     (r"^gait\.(RF|RM|RR|LF|LM|LR)\.", r"leg.\1."),
 ]
 
+# Columns a case no longer records, and why (checked: they must be gone, not silently kept).
+DROPPED = {
+    "air_walking_kinematic": {
+        "reason": "the kinematic plant has no world: it publishes no body pose, foot contact or air "
+                  "(they were constant zeros, and air_used was never set: NaN)",
+        "columns": [r"^body\.", r"^leg\.(RF|RM|RR|LF|LM|LR)\.contact$", r"^air_used$"],
+    },
+}
+
 # Metric leaves that measure the machine, not the robot.
 UNCOMPARED = [r"\.real_time\.cpu_s$", r"real-time factor", r"\.real_time\.factor$", r"\.real_time\.real_time_factor$"]
 
@@ -216,9 +225,14 @@ def check(cli, golden_path):
             problems.append(f"metric {key}: missing (was {want!r})")
         elif not close(want, metrics[key]):
             problems.append(f"metric {key}: {metrics[key]!r}, recorded {want!r}")
+    dropped = DROPPED.get(golden["case"], {}).get("columns", [])
     for old, want in golden["columns"].items():
         new = renamed(old)
         got = columns.get(new)
+        if any(re.search(p, old) for p in dropped):
+            if got is not None:
+                problems.append(f"column {new}: recorded, though the case drops it ({DROPPED[golden['case']]['reason']})")
+            continue
         if got is None:
             problems.append(f"column {new}" + (f" (was {old})" if new != old else "") + ": missing")
         elif got != want:

@@ -40,7 +40,7 @@ TEST_F(CruseFixture, EqualStanceDurationSettlesIntoATripodFromRandomStarts) {
     o.initial_phases = test::random_phases(rng);
     gait::CruseGait g(test::default_paths(*model_), o);
     test::run_ideal(g, 24.0);
-    const auto m = gait::gait_metrics(g.events(), 6, 0.1, 24.0);
+    const auto m = analysis::gait_metrics(g.events(), 6, 0.1, 24.0);
     if (m.settled && m.settle_cycle <= 8) ++settled;
     else std::printf("run %d: settled %d at cycle %d of %d\n", run, m.settled, m.settle_cycle, m.rf_cycles);
   }
@@ -108,7 +108,7 @@ TEST_F(CruseFixture, SeedStrokesAtOneGroundSpeedGiveTheRearLegsTwoStepsPerCycle)
     o.initial_phases = test::random_phases(rng);
     gait::CruseGait g(test::default_paths(*model_), o);
     test::run_ideal(g, 30.0);
-    const auto m = gait::gait_metrics(g.events(), 6, 0.1, 30.0);
+    const auto m = analysis::gait_metrics(g.events(), 6, 0.1, 30.0);
     EXPECT_FALSE(m.settled) << run;
     for (int leg = 0; leg < 6; ++leg)
       EXPECT_NEAR(m.legs[static_cast<std::size_t>(leg)].steps_per_cycle, leg % 3 == 2 ? 2.0 : 1.0, 0.1) << run << " leg " << leg;
@@ -116,11 +116,11 @@ TEST_F(CruseFixture, SeedStrokesAtOneGroundSpeedGiveTheRearLegsTwoStepsPerCycle)
 }
 
 // Runs from a tripod at the default 12 in/s for 20 s, then 40 s at `after`; metrics of both.
-std::pair<gait::GaitMetrics, gait::GaitMetrics> speed_change(const gait::CruseOptions& o, const std::vector<gait::FootPath>& paths,
+std::pair<analysis::GaitMetrics, analysis::GaitMetrics> speed_change(const gait::CruseOptions& o, const std::vector<gait::FootPath>& paths,
                                                              double after) {
   gait::CruseGait g(paths, o);
   test::run_ideal(g, 20.0);
-  const auto before = gait::gait_metrics(g.events(), 6, 0.1, 20.0);
+  const auto before = analysis::gait_metrics(g.events(), 6, 0.1, 20.0);
   g.command_speed(after);
   std::vector<double> measured(6);
   for (int i = 0; i < 6; ++i) measured[static_cast<std::size_t>(i)] = g.legs()[static_cast<std::size_t>(i)].target.x();
@@ -135,7 +135,7 @@ std::pair<gait::GaitMetrics, gait::GaitMetrics> speed_change(const gait::CruseOp
       e.t -= 20.0;
       late.push_back(e);
     }
-  return {before, gait::gait_metrics(late, 6, 0.1, 40.0)};
+  return {before, analysis::gait_metrics(late, 6, 0.1, 40.0)};
 }
 
 TEST_F(CruseFixture, FasterCommandShortensThePeriodAndKeepsTheTripod) {

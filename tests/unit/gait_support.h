@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "gait/cruse.h"
-#include "gait/metrics.h"
+#include "analysis/gait_metrics.h"
 #include "gait/path_check.h"
 #include "test_support.h"
 

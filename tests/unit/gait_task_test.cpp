@@ -7,7 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tasks/gait_sim.h"
+#include "assemble/controller_run.h"
+#include "record/signal_scheme.h"
 #include "tasks/task.h"
 #include "test_support.h"
 
@@ -36,7 +37,7 @@ TEST(GaitPlan, APathOutsideTheWorkspaceIsAnErrorNamingLegAndPoint) {
 TEST(GaitPlan, SeedPathsFitWithinTheMarginAndWarningsStayInsideIt) {
   const auto l = scenario("gait_cruse.yaml");
   const auto m = tasks::compile_and_validate(l);
-  const auto plan = tasks::plan_gait(l, m);
+  const auto plan = assemble::plan_gait(l, m);
   ASSERT_EQ(plan.paths.size(), 6u);
   for (const auto& w : plan.report.warnings) {
     EXPECT_EQ(w.result.reach, gait::Reach::InMargin) << w.str();
@@ -52,18 +53,28 @@ TEST(GaitSim, NoFootTargetLeavesTheWorkspaceDuringACruseRun) {
   const auto l = scenario("gait_cruse.yaml", {"ik.method=mmp", "gait.duration=8 s", "gait.control_rate=200 Hz",
                                               "gait.log_rate=50 Hz", "gait.cruse.magnitudes.m1=-2 in"});
   const auto m = tasks::compile_and_validate(l);
-  const auto plan = tasks::plan_gait(l, m);
-  const auto r = tasks::simulate_gait(l, m, plan);
-  ASSERT_TRUE(r.run.ok()) << r.run.summary();
+  const auto plan = assemble::plan_gait(l, m);
+  record::SignalRegistry registry;
+  assemble::ControllerRun run(l, m, plan, registry, {.log_decimation = 4, .keep = {"leg.*.target.*"}});
+  const auto r = run.run({.duration = 8.0, .duration_key = "gait.duration"});
+  ASSERT_TRUE(r.ok()) << r.summary();
+  const auto* cruse = run.controller().cruse();
+  ASSERT_NE(cruse, nullptr);
   std::int64_t clamps = 0;
-  for (auto c : r.clamps) clamps += c;
+  for (int leg = 0; leg < 6; ++leg) clamps += cruse->clamp_count(leg);
   EXPECT_GT(clamps, 0);  // the doubled mechanism 1 pushes PEP targets into their limits
   for (std::size_t leg = 0; leg < 6; ++leg) {
     const gait::WorkspaceCheck ws(m.legs[leg], l.scenario.gait.workspace_margin.si);
-    for (std::size_t k = 0; k < r.t.size(); ++k)
-      ASSERT_NE(ws.check(r.target[leg][k]).reach, gait::Reach::Beyond) << m.legs[leg].name << " at t=" << r.t[k];
+    const auto& name = m.legs[leg].name;
+    const auto* x = run.memory().find(record::leg_signal(name, "target.x"));
+    const auto* y = run.memory().find(record::leg_signal(name, "target.y"));
+    const auto* z = run.memory().find(record::leg_signal(name, "target.z"));
+    ASSERT_TRUE(x && y && z);
+    ASSERT_EQ(x->size(), 8u * 50u);
+    for (std::size_t k = 0; k < x->size(); ++k)
+      ASSERT_NE(ws.check(Eigen::Vector3d(x->v[k], y->v[k], z->v[k])).reach, gait::Reach::Beyond) << name << " at t=" << (*x->t)[k];
   }
-  EXPECT_EQ(r.ik_off_target, 0);
+  EXPECT_EQ(run.controller().ik_off_target(), 0);
 }
 
 TEST(GaitCli, RunWritesMetricsFiguresAndEvents) {

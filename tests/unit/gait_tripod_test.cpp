@@ -45,18 +45,18 @@ TEST(Tripod, LiftOffsFollowTheTripodExactly) {
   test::run_ideal(g, 6.0);
   // RF, RR, LM lift off at 0.6 + 1.2 k; RM, LF, LR at 1.2 k (k >= 1); within one control tick.
   for (int leg = 0; leg < 6; ++leg) {
-    const auto lo = gait::liftoffs(g.events(), leg);
+    const auto lo = analysis::liftoffs(g.events(), leg);
     const double first = gait::TripodGait::offset(leg) == 0.0 ? 0.6 : 1.2;
     ASSERT_GE(lo.size(), 4u) << leg;
     for (std::size_t k = 0; k < lo.size(); ++k) EXPECT_NEAR(lo[k], first + 1.2 * static_cast<double>(k), 1e-3 + 1e-9) << leg;
   }
-  const auto gm = gait::gait_metrics(g.events(), 6, 0.01, 6.0);
+  const auto gm = analysis::gait_metrics(g.events(), 6, 0.01, 6.0);
   EXPECT_TRUE(gm.settled);
   EXPECT_EQ(gm.settle_cycle, 0);
   for (int leg = 0; leg < 6; ++leg) {
     EXPECT_NEAR(gm.legs[static_cast<std::size_t>(leg)].period, 1.2, 1e-9);
     EXPECT_NEAR(gm.legs[static_cast<std::size_t>(leg)].duty_factor, 0.5, 2e-3);
-    EXPECT_NEAR(gm.legs[static_cast<std::size_t>(leg)].phase_lag, gait::tripod_phase(leg), 1e-3);
+    EXPECT_NEAR(gm.legs[static_cast<std::size_t>(leg)].phase_lag, analysis::tripod_phase(leg), 1e-3);
   }
   // Each leg covers its own stroke in the 0.6 s stance: the rear legs 4 in, the others 8 in.
   EXPECT_NEAR(gm.legs[2].stance_length / kIn, 4.0, 0.03);
@@ -67,7 +67,7 @@ TEST(Tripod, StanceFractionSetsTheDutyFactor) {
   const auto m = test::robot5();
   gait::TripodGait g(test::default_paths(m), 1.0, 0.7);
   test::run_ideal(g, 5.0);
-  const auto gm = gait::gait_metrics(g.events(), 6, 0.01, 5.0);
+  const auto gm = analysis::gait_metrics(g.events(), 6, 0.01, 5.0);
   for (const auto& l : gm.legs) EXPECT_NEAR(l.duty_factor, 0.7, 2e-3);
 }
 

@@ -4,9 +4,9 @@
 #include <functional>
 
 #include "common/errors.h"
-#include "sim/clock.h"
+#include "seam/clock.h"
 
-using namespace blaberus::sim;
+using namespace blaberus::seam;
 
 namespace {
 std::string input_error_of(const std::function<void()>& f) {
@@ -19,7 +19,7 @@ std::string input_error_of(const std::function<void()>& f) {
 }
 }  // namespace
 
-TEST(SimClock, RatesAreWholeNumbersOfBaseTicks) {
+TEST(SeamClock, RatesAreWholeNumbersOfBaseTicks) {
   const Clock c = Clock::from_hz(10000);
   EXPECT_EQ(c.rate_from_hz("control rate", 1000).period(), 10);
   EXPECT_EQ(c.rate_from_period("PWM period", 0.020).period(), 200);
@@ -29,7 +29,7 @@ TEST(SimClock, RatesAreWholeNumbersOfBaseTicks) {
   EXPECT_DOUBLE_EQ(c.seconds(12000), 1.2);
 }
 
-TEST(SimClock, PeriodThatDoesNotDivideIsRefusedNamingTheQuantity) {
+TEST(SeamClock, PeriodThatDoesNotDivideIsRefusedNamingTheQuantity) {
   const Clock c = Clock::from_hz(10000);
   EXPECT_EQ(input_error_of([&] { (void)c.rate_from_period("control period", 0.75e-3); }),
             "control period 0.75 ms is not a multiple of the 0.1 ms base tick");
@@ -42,7 +42,7 @@ TEST(SimClock, PeriodThatDoesNotDivideIsRefusedNamingTheQuantity) {
             "duration 1.00005 s is not a multiple of the 0.1 ms base tick");
 }
 
-TEST(SimClock, ShorterThanATickAndNonsenseAreRefused) {
+TEST(SeamClock, ShorterThanATickAndNonsenseAreRefused) {
   const Clock c = Clock::from_hz(10000);
   EXPECT_THROW((void)c.rate_from_period("physics substep", 0.05e-3), blaberus::InputError);
   EXPECT_THROW((void)c.rate_from_period("physics substep", 0.0), blaberus::InputError);
@@ -51,13 +51,13 @@ TEST(SimClock, ShorterThanATickAndNonsenseAreRefused) {
   EXPECT_THROW((void)c.rate_from_ticks("control period", 0), blaberus::InputError);
 }
 
-TEST(SimClock, BaseFromPeriodIsExactForIntegerFrequencies) {
+TEST(SeamClock, BaseFromPeriodIsExactForIntegerFrequencies) {
   const Clock c = Clock::from_period(0.1e-3);
   EXPECT_EQ(c.base_hz(), 10000.0);
   EXPECT_DOUBLE_EQ(c.seconds(7), 0.7e-3);
 }
 
-TEST(SimClock, RateMustBeMultipleOfFinerRate) {
+TEST(SeamClock, RateMustBeMultipleOfFinerRate) {
   const Clock c = Clock::from_hz(10000);
   const Rate physics = c.rate_from_period("physics substep", 1e-3);
   const Rate control = c.rate_from_period("control period", 1.5e-3);
@@ -68,7 +68,7 @@ TEST(SimClock, RateMustBeMultipleOfFinerRate) {
 
 // Base 10 kHz, control 1 kHz, PWM 50 Hz, 60 ms windows over 1.2 s: exactly 1200 / 60 / 20
 // events, and every window edge is also a PWM edge and a control tick.
-TEST(SimClock, RatesLineUpExactlyOver1200ms) {
+TEST(SeamClock, RatesLineUpExactlyOver1200ms) {
   const Clock c = Clock::from_hz(10000);
   const Rate control = c.rate_from_hz("control rate", 1000);
   const Rate pwm = c.rate_from_hz("PWM rate", 50);
@@ -93,7 +93,7 @@ TEST(SimClock, RatesLineUpExactlyOver1200ms) {
   EXPECT_EQ(pwm.multiple_of(control), 20);
 }
 
-TEST(SimClock, CountInHandlesPartialSpans) {
+TEST(SeamClock, CountInHandlesPartialSpans) {
   const Rate r = Clock::from_hz(10000).rate_from_ticks("window", 600);
   EXPECT_EQ(r.count_in(1, 600), 0);
   EXPECT_EQ(r.count_in(1, 601), 1);
@@ -101,7 +101,7 @@ TEST(SimClock, CountInHandlesPartialSpans) {
   EXPECT_EQ(r.next_at_or_after(601), 1200);
 }
 
-TEST(SimClock, DurationsAreFormattedInHumanUnits) {
+TEST(SeamClock, DurationsAreFormattedInHumanUnits) {
   EXPECT_EQ(format_duration(0.7e-3), "0.7 ms");
   EXPECT_EQ(format_duration(1.2), "1.2 s");
   EXPECT_EQ(format_duration(5e-6), "5 us");

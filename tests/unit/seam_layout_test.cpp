@@ -3,15 +3,15 @@
 #include <set>
 
 #include "common/errors.h"
-#include "sim/commands.h"
-#include "sim/sensors.h"
-#include "sim_test_layouts.h"
+#include "seam/commands.h"
+#include "seam/sensors.h"
+#include "seam_test_layouts.h"
 
-using namespace blaberus::sim;
-using blaberus::sim::testing::robot_v_layout;
-using blaberus::sim::testing::three_joint_layout;
+using namespace blaberus::seam;
+using blaberus::seam::testing::robot_v_layout;
+using blaberus::seam::testing::three_joint_layout;
 
-TEST(SimLayout, ValveOrderIsJointMajorThenMuscleThenValve) {
+TEST(SeamLayout, ValveOrderIsJointMajorThenMuscleThenValve) {
   static_assert(valve_index(0, Muscle::Flexor, Valve::Inlet) == 0);
   static_assert(valve_index(0, Muscle::Flexor, Valve::Outlet) == 1);
   static_assert(valve_index(0, Muscle::Extensor, Valve::Inlet) == 2);
@@ -23,7 +23,7 @@ TEST(SimLayout, ValveOrderIsJointMajorThenMuscleThenValve) {
   }
 }
 
-TEST(SimLayout, RobotVHas24JointsAnd96UniquelyNamedValves) {
+TEST(SeamLayout, RobotVHas24JointsAnd96UniquelyNamedValves) {
   const PlantLayout l = robot_v_layout();
   EXPECT_EQ(l.joint_count(), 24);
   EXPECT_EQ(l.leg_count(), 6);
@@ -38,7 +38,7 @@ TEST(SimLayout, RobotVHas24JointsAnd96UniquelyNamedValves) {
   EXPECT_THROW((void)l.valve_name(96), std::out_of_range);
 }
 
-TEST(SimLayout, ArraysAreSizedFromA3JointLayout) {
+TEST(SeamLayout, ArraysAreSizedFromA3JointLayout) {
   const PlantLayout l = three_joint_layout();
   Commands c(l);
   Sensors s(l);
@@ -50,7 +50,7 @@ TEST(SimLayout, ArraysAreSizedFromA3JointLayout) {
   EXPECT_THROW(c.set_position(3, 0.0), std::out_of_range);
 }
 
-TEST(SimLayout, ArraysAreSizedFromA24JointLayout) {
+TEST(SeamLayout, ArraysAreSizedFromA24JointLayout) {
   const PlantLayout l = robot_v_layout();
   Commands c(l);
   Sensors s(l);
@@ -60,7 +60,7 @@ TEST(SimLayout, ArraysAreSizedFromA24JointLayout) {
   EXPECT_EQ(s.foot_count(), 6);
 }
 
-TEST(SimLayout, DuplicateJointNamesAreAnInputError) {
+TEST(SeamLayout, DuplicateJointNamesAreAnInputError) {
   try {
     (void)make_layout({{"RF", {"beta", "beta"}}});
     FAIL() << "expected InputError";
@@ -69,7 +69,7 @@ TEST(SimLayout, DuplicateJointNamesAreAnInputError) {
   }
 }
 
-TEST(SimLayout, DutiesAreAddressableByFlatValveIndex) {
+TEST(SeamLayout, DutiesAreAddressableByFlatValveIndex) {
   const PlantLayout l = three_joint_layout();
   Commands c(l);
   c.set_duty(1, Muscle::Extensor, Valve::Inlet, 0.25);
@@ -80,7 +80,7 @@ TEST(SimLayout, DutiesAreAddressableByFlatValveIndex) {
   EXPECT_FALSE(c.joint(1).mode.has_value());
 }
 
-TEST(SimLayout, SensorFieldsStartAbsentAndClearKeepsSizes) {
+TEST(SeamLayout, SensorFieldsStartAbsentAndClearKeepsSizes) {
   Sensors s(robot_v_layout());
   EXPECT_FALSE(s.joint(0).angle.has_value());
   s.joint(3).pressure(Muscle::Extensor) = 4.0e5;
@@ -92,7 +92,7 @@ TEST(SimLayout, SensorFieldsStartAbsentAndClearKeepsSizes) {
   EXPECT_EQ(s.joint_count(), 24);
 }
 
-TEST(SimLayout, InterfaceSetDescribesItself) {
+TEST(SeamLayout, InterfaceSetDescribesItself) {
   EXPECT_EQ(InterfaceSet(CommandInterface::Position).str(), "position targets");
   EXPECT_EQ((CommandInterface::Position | CommandInterface::ValveDuty).str(), "position targets or valve duties");
   EXPECT_EQ(InterfaceSet().str(), "nothing");

@@ -3,12 +3,12 @@
 #include <cmath>
 
 #include "common/errors.h"
-#include "sim/mock_plant.h"
-#include "sim_test_layouts.h"
+#include "seam/mock_plant.h"
+#include "seam_test_layouts.h"
 
-using namespace blaberus::sim;
-using blaberus::sim::testing::robot_v_layout;
-using blaberus::sim::testing::three_joint_layout;
+using namespace blaberus::seam;
+using blaberus::seam::testing::robot_v_layout;
+using blaberus::seam::testing::three_joint_layout;
 
 namespace {
 const Clock kClock = Clock::from_hz(10000);
@@ -21,11 +21,11 @@ void all_duties(Commands& c, double d) {
 }
 }  // namespace
 
-TEST(SimPlant, InterfaceMismatchIsRefusedNamingTheJoint) {
+TEST(SeamPlant, InterfaceMismatchIsRefusedNamingTheJoint) {
   MockPlant plant(robot_v_layout(), kClock, {.name = "kinematic", .accepts = CommandInterface::Position});
   const auto ctrl = ControllerNeeds::uniform("tripod+P", plant.layout(), CommandInterface::ValveDuty);
   try {
-    check_compatible(ctrl, plant);
+    check_compatible(ctrl, plant.interfaces());
     FAIL() << "expected InputError";
   } catch (const blaberus::InputError& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -34,12 +34,12 @@ TEST(SimPlant, InterfaceMismatchIsRefusedNamingTheJoint) {
   }
 }
 
-TEST(SimPlant, MismatchOnOneJointNamesThatJoint) {
+TEST(SeamPlant, MismatchOnOneJointNamesThatJoint) {
   MockPlant plant(robot_v_layout(), kClock, {.name = "bullet", .accepts = CommandInterface::ValveDuty});
   plant.set_accepts(plant.layout().find_joint("LM.cf"), CommandInterface::Torque);
   const auto ctrl = ControllerNeeds::uniform("tripod+P", plant.layout(), CommandInterface::ValveDuty);
   try {
-    check_compatible(ctrl, plant);
+    check_compatible(ctrl, plant.interfaces());
     FAIL() << "expected InputError";
   } catch (const blaberus::InputError& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -47,15 +47,15 @@ TEST(SimPlant, MismatchOnOneJointNamesThatJoint) {
   }
 }
 
-TEST(SimPlant, CompatibleWhenAnyProducedInterfaceIsAccepted) {
+TEST(SeamPlant, CompatibleWhenAnyProducedInterfaceIsAccepted) {
   MockPlant plant(three_joint_layout(), kClock, {.accepts = CommandInterface::ValveDuty});
   EXPECT_NO_THROW(check_compatible(ControllerNeeds::uniform("pd", plant.layout(),
                                                             CommandInterface::Position | CommandInterface::ValveDuty),
-                                   plant));
-  EXPECT_THROW(check_compatible(ControllerNeeds{"short", {CommandInterface::ValveDuty}}, plant), blaberus::InputError);
+                                   plant.interfaces()));
+  EXPECT_THROW(check_compatible(ControllerNeeds{"short", {CommandInterface::ValveDuty}, {}, {}}, plant.interfaces()), blaberus::InputError);
 }
 
-TEST(SimPlant, WrongInterfaceAtWriteIsAFaultAndNothingIsForwarded) {
+TEST(SeamPlant, WrongInterfaceAtWriteIsAFaultAndNothingIsForwarded) {
   MockPlant plant(three_joint_layout(), kClock, {.name = "kinematic"});
   Commands c(plant.layout());
   all_positions(c, 0.1);
@@ -69,7 +69,7 @@ TEST(SimPlant, WrongInterfaceAtWriteIsAFaultAndNothingIsForwarded) {
   EXPECT_TRUE(plant.writes().empty());
 }
 
-TEST(SimPlant, DutyOutOfRangeIsAFault) {
+TEST(SeamPlant, DutyOutOfRangeIsAFault) {
   MockPlant plant(three_joint_layout(), kClock, {.accepts = CommandInterface::ValveDuty});
   Commands c(plant.layout());
   all_duties(c, 0.5);
@@ -82,7 +82,7 @@ TEST(SimPlant, DutyOutOfRangeIsAFault) {
   EXPECT_TRUE(plant.writes().empty());
 }
 
-TEST(SimPlant, NegativeDutyAndNaNAreFaults) {
+TEST(SeamPlant, NegativeDutyAndNaNAreFaults) {
   MockPlant plant(three_joint_layout(), kClock, {.accepts = CommandInterface::ValveDuty | CommandInterface::Position});
   Commands c(plant.layout());
   all_duties(c, 0.0);
@@ -100,7 +100,7 @@ TEST(SimPlant, NegativeDutyAndNaNAreFaults) {
   EXPECT_EQ(plant.faults()[0].message, "position target for joint RR.ft is nan");
 }
 
-TEST(SimPlant, UncommandedJointIsAFault) {
+TEST(SeamPlant, UncommandedJointIsAFault) {
   MockPlant plant(three_joint_layout(), kClock);
   Commands c(plant.layout());
   c.set_position(0, 0.0);
@@ -110,7 +110,7 @@ TEST(SimPlant, UncommandedJointIsAFault) {
   EXPECT_EQ(plant.faults()[0].joint, 1);
 }
 
-TEST(SimPlant, CommandsFromAnotherLayoutAreAFault) {
+TEST(SeamPlant, CommandsFromAnotherLayoutAreAFault) {
   MockPlant plant(robot_v_layout(), kClock);
   Commands c(three_joint_layout());
   all_positions(c, 0.0);
@@ -119,7 +119,7 @@ TEST(SimPlant, CommandsFromAnotherLayoutAreAFault) {
   EXPECT_EQ(plant.faults()[0].kind, FaultKind::LayoutMismatch);
 }
 
-TEST(SimPlant, FaultedPlantRefusesAdvanceUntilReset) {
+TEST(SeamPlant, FaultedPlantRefusesAdvanceUntilReset) {
   MockPlant plant(three_joint_layout(), kClock, {.accepts = CommandInterface::ValveDuty});
   Commands c(plant.layout());
   all_duties(c, 2.0);
@@ -135,7 +135,7 @@ TEST(SimPlant, FaultedPlantRefusesAdvanceUntilReset) {
   EXPECT_EQ(plant.now(), 10);
 }
 
-TEST(SimPlant, MockEchoesPositionTargetsAfterAdvance) {
+TEST(SeamPlant, MockEchoesPositionTargetsAfterAdvance) {
   MockPlant plant(three_joint_layout(), kClock, {.accepts = CommandInterface::Position | CommandInterface::Torque});
   Commands c(plant.layout());
   all_positions(c, 0.3);
@@ -159,7 +159,7 @@ TEST(SimPlant, MockEchoesPositionTargetsAfterAdvance) {
   EXPECT_EQ(plant.read_count(), 2);
 }
 
-TEST(SimPlant, MockInjectsFaultAtTheGivenTick) {
+TEST(SeamPlant, MockInjectsFaultAtTheGivenTick) {
   MockPlant plant(three_joint_layout(), kClock);
   std::vector<Fault> seen;
   plant.on_fault([&](const Fault& f) { seen.push_back(f); });
@@ -176,7 +176,7 @@ TEST(SimPlant, MockInjectsFaultAtTheGivenTick) {
   EXPECT_EQ(seen[0].message, "valve bank 2 lost");
 }
 
-TEST(SimPlant, SafeStateUsesConfiguredModeAndLatchesWrites) {
+TEST(SeamPlant, SafeStateUsesConfiguredModeAndLatchesWrites) {
   MockPlant plant(three_joint_layout(), kClock);
   Commands c(plant.layout());
   all_positions(c, 0.0);
@@ -189,3 +189,43 @@ TEST(SimPlant, SafeStateUsesConfiguredModeAndLatchesWrites) {
   plant.reset();
   EXPECT_NO_THROW(plant.write(c));
 }
+
+TEST(SeamPlant, ReadDropsReadingsThePlantDidNotDeclare) {
+  MockPlant plant(three_joint_layout(), kClock,
+                  {.name = "angles only", .measures = JointSensor::Angle, .feet = FootSensor::Contact});
+  for (int j = 0; j < 3; ++j) {
+    plant.readings().joint(j).velocity = 1.0;
+    plant.readings().joint(j).flexor_pressure = 2e5;
+  }
+  plant.readings().foot(0).contact = true;
+  plant.readings().foot(0).force = 50.0;
+  Sensors s(plant.layout());
+  plant.read(s);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_TRUE(s.joint(j).angle.has_value());
+    EXPECT_FALSE(s.joint(j).velocity.has_value()) << "undeclared: a controller must not come to rely on it";
+    EXPECT_FALSE(s.joint(j).flexor_pressure.has_value());
+  }
+  EXPECT_EQ(s.foot(0).contact, true);
+  EXPECT_FALSE(s.foot(0).force.has_value());
+  EXPECT_EQ(plant.measures(0), JointSensorSet(JointSensor::Angle));
+}
+
+TEST(SeamPlant, AMissingSensorIsRefusedNamingItAndTheJoint) {
+  MockPlant plant(robot_v_layout(), kClock,
+                  {.name = "hardware", .accepts = CommandInterface::ValveDuty, .measures = JointSensor::Angle, .feet = FootSensor::Contact});
+  auto needs = ControllerNeeds::uniform("reflex", plant.layout(), CommandInterface::ValveDuty, JointSensor::Angle | kLinePressures);
+  try {
+    check_compatible(needs, plant.interfaces());
+    FAIL() << "expected InputError";
+  } catch (const blaberus::InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "controller 'reflex' reads angle, flexor line pressure and extensor line pressure but plant 'hardware' does not "
+              "measure flexor line pressure and extensor line pressure on joint RF.gamma (and 23 more joints)");
+  }
+  needs.reads.assign(needs.reads.size(), JointSensor::Angle);
+  EXPECT_NO_THROW(check_compatible(needs, plant.interfaces()));
+  needs.feet.assign(6, FootSensor::Force);
+  EXPECT_THROW(check_compatible(needs, plant.interfaces()), blaberus::InputError);
+}
+

@@ -3,13 +3,13 @@
 #include <atomic>
 #include <stdexcept>
 
-#include "sim/mock_plant.h"
-#include "sim/run_loop.h"
-#include "sim_test_layouts.h"
+#include "seam/mock_plant.h"
+#include "seam/run_loop.h"
+#include "seam_test_layouts.h"
 
-using namespace blaberus::sim;
-using blaberus::sim::testing::robot_v_layout;
-using blaberus::sim::testing::three_joint_layout;
+using namespace blaberus::seam;
+using blaberus::seam::testing::robot_v_layout;
+using blaberus::seam::testing::three_joint_layout;
 
 namespace {
 const Clock kClock = Clock::from_hz(10000);
@@ -23,7 +23,7 @@ Controller ramp() {
 }
 }  // namespace
 
-TEST(SimRunLoop, RunsTheWholeDurationAtTheControlRate) {
+TEST(SeamRunLoop, RunsTheWholeDurationAtTheControlRate) {
   MockPlant plant(robot_v_layout(), kClock);
   RunLoop loop(plant, kControl);
   const Rate pwm = kClock.rate_from_hz("PWM rate", 50);
@@ -49,7 +49,7 @@ TEST(SimRunLoop, RunsTheWholeDurationAtTheControlRate) {
   EXPECT_DOUBLE_EQ(*loop.sensors().joint(5).angle, 1e-3 * 11980);
 }
 
-TEST(SimRunLoop, PartialLastPeriodIsAdvancedExactly) {
+TEST(SeamRunLoop, PartialLastPeriodIsAdvancedExactly) {
   MockPlant plant(three_joint_layout(), kClock);
   RunLoop loop(plant, kControl);
   const RunResult r = loop.run({.duration = 25, .safe_state_at_end = false}, ramp());
@@ -60,7 +60,7 @@ TEST(SimRunLoop, PartialLastPeriodIsAdvancedExactly) {
   EXPECT_TRUE(plant.safe_state_calls().empty());
 }
 
-TEST(SimRunLoop, StopsAtAnInjectedFaultAndReportsIt) {
+TEST(SeamRunLoop, StopsAtAnInjectedFaultAndReportsIt) {
   MockPlant plant(robot_v_layout(), kClock);
   plant.inject_fault_at(5055, "pressure line RF.alpha flexor burst");
   RunLoop loop(plant, kControl);
@@ -77,7 +77,7 @@ TEST(SimRunLoop, StopsAtAnInjectedFaultAndReportsIt) {
   EXPECT_NE(r.summary().find("pressure line RF.alpha flexor burst"), std::string::npos) << r.summary();
 }
 
-TEST(SimRunLoop, OutOfRangeDutyFromTheControllerEndsTheRunAsAFault) {
+TEST(SeamRunLoop, OutOfRangeDutyFromTheControllerEndsTheRunAsAFault) {
   MockPlant plant(three_joint_layout(), kClock, {.accepts = CommandInterface::ValveDuty});
   RunLoop loop(plant, kControl);
   std::int64_t observed = 0;
@@ -99,7 +99,7 @@ TEST(SimRunLoop, OutOfRangeDutyFromTheControllerEndsTheRunAsAFault) {
   EXPECT_EQ(plant.now(), 100);
 }
 
-TEST(SimRunLoop, StopFlagInterruptsCleanly) {
+TEST(SeamRunLoop, StopFlagInterruptsCleanly) {
   MockPlant plant(three_joint_layout(), kClock);
   RunLoop loop(plant, kControl);
   std::atomic<bool> stop{false};
@@ -114,7 +114,7 @@ TEST(SimRunLoop, StopFlagInterruptsCleanly) {
   EXPECT_EQ(plant.safe_state_calls().size(), 1u);
 }
 
-TEST(SimRunLoop, ControllerExceptionDoesNotEscape) {
+TEST(SeamRunLoop, ControllerExceptionDoesNotEscape) {
   MockPlant plant(three_joint_layout(), kClock);
   RunLoop loop(plant, kControl);
   RunResult r;
@@ -128,7 +128,7 @@ TEST(SimRunLoop, ControllerExceptionDoesNotEscape) {
   EXPECT_EQ(plant.safe_state_calls().size(), 1u);
 }
 
-TEST(SimRunLoop, AlreadyFaultedPlantDoesNotRun) {
+TEST(SeamRunLoop, AlreadyFaultedPlantDoesNotRun) {
   MockPlant plant(three_joint_layout(), kClock);
   plant.inject_fault_at(0);
   plant.advance(1);
@@ -139,7 +139,7 @@ TEST(SimRunLoop, AlreadyFaultedPlantDoesNotRun) {
   EXPECT_EQ(r.steps, 0);
 }
 
-TEST(SimRunLoop, BuffersAreSizedFromThePlantLayout) {
+TEST(SeamRunLoop, BuffersAreSizedFromThePlantLayout) {
   MockPlant small(three_joint_layout(), kClock);
   MockPlant big(robot_v_layout(), kClock);
   RunLoop a(small, kControl), b(big, kControl);

@@ -1,9 +1,9 @@
 #pragma once
-// Layouts shared by the sim tests. The real one comes from the model; these mirror Robot V
+// Layouts shared by the seam tests. The real one comes from the model; these mirror Robot V
 // (front legs 5 joints, middle 4, rear 3: 24 joints) and a small 3-joint rig.
-#include "sim/plant_layout.h"
+#include "seam/plant_layout.h"
 
-namespace blaberus::sim::testing {
+namespace blaberus::seam::testing {
 
 inline PlantLayout robot_v_layout() {
   const std::vector<std::string> front{"gamma", "beta", "alpha", "cf", "ft"};
@@ -14,4 +14,4 @@ inline PlantLayout robot_v_layout() {
 
 inline PlantLayout three_joint_layout() { return make_layout({{"RR", {"beta", "cf", "ft"}}}); }
 
-}  // namespace blaberus::sim::testing
+}  // namespace blaberus::seam::testing

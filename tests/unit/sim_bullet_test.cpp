@@ -20,6 +20,10 @@
 namespace blaberus::sim {
 namespace {
 
+using seam::Clock;
+using seam::Commands;
+using seam::Sensors;
+
 using Eigen::Vector3d;
 constexpr double kDeg = M_PI / 180.0;
 

@@ -5,19 +5,19 @@
 #include <cmath>
 
 #include "sim/kinematic_plant.h"
-#include "sim/run_loop.h"
+#include "seam/run_loop.h"
 #include "test_support.h"
 
 namespace blaberus {
 namespace {
 
-using sim::Clock;
-using sim::Commands;
+using seam::Clock;
+using seam::Commands;
 using sim::KinematicPlant;
 using sim::KinematicPlantOptions;
-using sim::Sensors;
+using seam::Sensors;
 
-sim::PlantLayout two_joints() { return sim::make_layout({{"RF", {"beta", "cf"}}}); }
+seam::PlantLayout two_joints() { return seam::make_layout({{"RF", {"beta", "cf"}}}); }
 
 void command_all(Commands& c, double a, double b) {
   c.set_position(0, a);
@@ -70,21 +70,21 @@ TEST(KinematicPlant, DelayHoldsTheOldTargetForTheDeadTime) {
 
 TEST(KinematicPlant, AcceptsOnlyPositionTargets) {
   KinematicPlant p(two_joints(), Clock::from_hz(1000));
-  const auto valves = sim::ControllerNeeds::uniform("valve controller", p.layout(), sim::CommandInterface::ValveDuty);
-  EXPECT_THROW(sim::check_compatible(valves, p), InputError);
+  const auto valves = seam::ControllerNeeds::uniform("valve controller", p.layout(), seam::CommandInterface::ValveDuty);
+  EXPECT_THROW(seam::check_compatible(valves, p.interfaces()), InputError);
   Commands c(p.layout());
   c.set_torque(0, 1.0);
   c.set_position(1, 0.0);
   p.write(c);
   ASSERT_TRUE(p.faulted());
-  EXPECT_EQ(p.faults().front().kind, sim::FaultKind::WrongInterface);
+  EXPECT_EQ(p.faults().front().kind, seam::FaultKind::WrongInterface);
 }
 
 TEST(KinematicPlant, RunsRobotVsLayoutInTheRunLoop) {
   const auto m = test::robot5();
-  KinematicPlant p(sim::layout_of(m), Clock::from_hz(1000));
+  KinematicPlant p(seam::layout_of(m), Clock::from_hz(1000));
   EXPECT_EQ(p.layout().joint_count(), 24);
-  sim::RunLoop loop(p, p.clock().rate_from_hz("control", 1000));
+  seam::RunLoop loop(p, p.clock().rate_from_hz("control", 1000));
   const auto r = loop.run({.duration = 100}, [](const Sensors& s, Commands& c) {
     for (int j = 0; j < c.joint_count(); ++j) c.set_position(j, 0.001 * static_cast<double>(s.time.ticks));
   });

@@ -8,10 +8,13 @@
 #include "common/errors.h"
 #include "dsl/tree.h"
 #include "sim/sensor_model.h"
-#include "sim_test_layouts.h"
+#include "seam_test_layouts.h"
 
 namespace blaberus::sim {
 namespace {
+
+using seam::Sensors;
+namespace testing = seam::testing;
 
 constexpr double kDeg = std::numbers::pi / 180;
 

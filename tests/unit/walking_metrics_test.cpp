@@ -11,11 +11,14 @@
 #include <numbers>
 
 #include "common/errors.h"
-#include "tasks/walking_metrics.h"
+#include "analysis/walking_metrics.h"
+#include "tasks/walking_figures.h"
 #include "test_support.h"
 
 namespace blaberus::tasks {
 namespace {
+
+using namespace analysis;
 
 namespace fs = std::filesystem;
 constexpr double kIn = 0.0254;

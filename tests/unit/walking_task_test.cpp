@@ -68,6 +68,32 @@ TEST(WalkingTask, TheSameControllerDrivesTheKinematicPlant) {
   for (const auto& [name, j] : m["joints"].items()) EXPECT_LT(j["max_abs_deg"].get<double>(), 3.0) << name;
 }
 
+TEST(WalkingTask, AFaultIsWrittenToEventsAndTheManifestAsItIsRaised) {
+  const auto dir = test::fresh_temp_dir("fault");
+  // Near-critical damping of the explicit spring-damper ground: the light tibia diverges.
+  const auto r = test::run_cli("run scenarios/ground_walking_tripod.yaml --set dynamics.ground.model=spring_damper "
+                               "--set \"dynamics.ground.damping=600 N*s/m\" --set walking.duration=1s --set walking.settle=0.5s "
+                               "--set render.at=[] --out " + dir.string());
+  std::ifstream events(dir / "events.jsonl");
+  ASSERT_TRUE(events.good()) << r.output;
+  std::string line, fault_line;
+  while (std::getline(events, line))
+    if (line.find("\"kind\":\"fault\"") != std::string::npos) fault_line = line;
+  ASSERT_FALSE(fault_line.empty()) << "no fault in events.jsonl";
+  const auto ev = nlohmann::json::parse(fault_line);
+  EXPECT_EQ(ev["fault"], "simulation");
+  EXPECT_LT(ev["t"].get<double>(), 1.0);
+  std::ifstream in(dir / "manifest.json");
+  const auto manifest = nlohmann::json::parse(in);
+  ASSERT_TRUE(manifest.contains("faults")) << manifest.dump(1);
+  ASSERT_EQ(manifest["faults"].size(), 1u);
+  EXPECT_EQ(manifest["faults"][0]["message"], ev["message"]);
+  EXPECT_NE(manifest["faults"][0]["message"].get<std::string>().find("diverged"), std::string::npos);
+  EXPECT_EQ(manifest["signals"]["rows_dropped"], 0) << "a simulation never drops a row";
+  EXPECT_GT(manifest["signals"]["rows"].get<int>(), 0);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(WalkingTask, BadInputIsRefusedWithExitCode2) {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"--set backend=hardware", "backend"},

@@ -1,0 +1,42 @@
+#include "assemble/controller_setup.h"
+
+#include "assemble/ik_setup.h"
+#include "control/joint_control.h"
+#include "model/pose.h"
+
+namespace blaberus::assemble {
+
+std::vector<double> initial_pose(const dsl::LoadedScenario& loaded, const model::Model& model) {
+  const std::string& file = loaded.scenario.walking.initial.pose;
+  if (file.empty()) return {};
+  return model::load_pose(model, dsl::path_from_key(loaded, "walking.initial.pose", file)).joint_vector();
+}
+
+control::WalkingControllerSetup walking_controller_setup(const dsl::LoadedScenario& loaded, const model::Model& model, const GaitPlan& plan,
+                                                         const pneumatics::PneumaticModel* pneumatics, double control_period,
+                                                         const std::vector<double>& pose) {
+  const auto& s = loaded.scenario;
+  control::WalkingControllerSetup setup;
+  setup.model = &model;
+  setup.paths = plan.paths;
+  setup.pep_ranges = plan.pep_ranges;
+  setup.gait = &s.gait;
+  setup.initial_phases = initial_phases(s);
+  for (const auto& leg : model.legs) setup.solvers.push_back(make_leg_solver(loaded, model, leg, s.ik.method));
+  setup.control_dt = control_period;
+  if (pneumatics) {
+    setup.pneumatics = pneumatics;
+    // The seed tuned air and ground gains apart: the ground set whenever the feet can touch it.
+    dsl::JointControlConfig jc = s.joint_control;
+    if (s.walking.mode != dsl::WalkingMode::Air && jc.ground) {
+      jc.gains = jc.ground->gains;
+      jc.joint_gains = jc.ground->joint_gains;
+    }
+    setup.joint_control = control::make_controller(jc, s.pneumatics.tensioning_reflex, *pneumatics, &loaded.sources);
+  }
+  setup.hold_pose = s.walking.mode == dsl::WalkingMode::Standing;
+  if (setup.hold_pose) setup.hold_q = pose;
+  return setup;
+}
+
+}  // namespace blaberus::assemble

@@ -1,0 +1,25 @@
+#pragma once
+// The one builder of the walking controller's setup from a resolved scenario: foot paths, the
+// gait configuration and Cruse phases, an IK solver per leg, the control period, and for plants
+// that take valve duties the joint control (the ground gain set whenever the feet can touch the
+// ground) with the tensioning reflex; a standing scenario holds its pose file instead of walking.
+// The walking task, the gait task and the benchmark all build their controller here.
+#include "assemble/gait_plan.h"
+#include "control/walking_controller.h"
+#include "dsl/scenario.h"
+#include "model/model.h"
+#include "pneumatics/pneumatic_model.h"
+
+namespace blaberus::assemble {
+
+// `pneumatics`: the robot's compiled pneumatics when the plant takes valve duties, else null
+// (position targets only). `control_period`: [s]. `pose`: initial_pose(), what a standing run
+// holds. The setup refers to `loaded`, `model` and `pneumatics`, which must outlive the controller.
+control::WalkingControllerSetup walking_controller_setup(const dsl::LoadedScenario& loaded, const model::Model& model, const GaitPlan& plan,
+                                                         const pneumatics::PneumaticModel* pneumatics, double control_period,
+                                                         const std::vector<double>& pose);
+
+// The joint angles of walking.initial.pose (model order); empty when the scenario names none.
+std::vector<double> initial_pose(const dsl::LoadedScenario& loaded, const model::Model& model);
+
+}  // namespace blaberus::assemble
