@@ -1,6 +1,8 @@
 #include "render/snapshots.h"
 
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -131,7 +133,10 @@ SnapshotFiles render_timeline(const model::Model& m, const mesh::RobotMeshes& me
   std::filesystem::create_directories(out_dir);
   SnapshotFiles out;
   Renderer r;
-  const FrameTimes times = frame_times(cfg, tl.start, tl.end);
+  FrameTimes times = frame_times(cfg, tl.start, tl.end);
+  const auto past_end = std::stable_partition(times.at.begin(), times.at.end(), [&](double t) { return t <= tl.end + 1e-9; });
+  out.not_drawn.assign(past_end, times.at.end());
+  times.at.erase(past_end, times.at.end());
   const auto ffmpeg = cfg.video == dsl::VideoMode::Auto ? find_ffmpeg() : std::filesystem::path{};
   if (!times.sequence.empty() && cfg.video == dsl::VideoMode::Auto && ffmpeg.empty()) out.video_note = "no MP4: ffmpeg is not installed";
   for (const auto& view : cfg.views) {

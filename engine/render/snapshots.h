@@ -20,6 +20,7 @@ struct SnapshotFiles {
   std::vector<std::filesystem::path> contact_sheets;
   std::vector<std::filesystem::path> videos;
   std::string video_note;                             // why there is no video, if there is none
+  std::vector<double> not_drawn;  // `at` times after the end of the motion (a run that stopped early) [s]
 };
 
 // Checks a render block: views known (presets or cameras), times inside [start, end]. The
@@ -44,7 +45,9 @@ Image render_frame(Renderer& r, const model::Model& m, const mesh::RobotMeshes& 
                    const std::string& view, const dsl::RenderConfig& cfg);
 
 // Writes <view>_<t>s.png for each `at` time, seq_<view>_<nnnn>.png for the sequence,
-// contact_sheet_<view>.png and <view>.mp4 into out_dir (created).
+// contact_sheet_<view>.png and <view>.mp4 into out_dir (created). An `at` time past the
+// timeline's end (a run that stopped early) is not drawn but listed in not_drawn: a frame is
+// never labelled with a time the motion did not reach.
 SnapshotFiles render_timeline(const model::Model& m, const mesh::RobotMeshes& meshes, const Timeline& tl,
                               const dsl::RenderConfig& cfg, const std::filesystem::path& out_dir);
 

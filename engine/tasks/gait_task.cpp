@@ -229,6 +229,7 @@ bool run_gait(TaskContext& ctx) {
   rep.metrics = metrics;
   rep.figures = {"figures/footfall.png", "figures/foot_paths.png", "figures/pep_targets.png"};
   ctx.run.write_report(rep);
+  fail_if_not_finished(r.run, ctx);
   return r.run.status != seam::RunStatus::Interrupted;
 }
 

@@ -1,5 +1,7 @@
 #include "tasks/snapshots.h"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "mesh/robot_meshes.h"
@@ -14,7 +16,7 @@ void validate_snapshots(const dsl::LoadedScenario& loaded, const model::Model& m
   (void)mesh::load_robot_meshes(loaded.scenario.robot, model, &loaded.sources, "robot.");
 }
 
-std::vector<std::filesystem::path> write_snapshots(TaskContext& ctx, const render::Timeline& timeline) {
+SnapshotReport write_snapshots(TaskContext& ctx, const render::Timeline& timeline) {
   const auto& r = ctx.loaded.scenario.render;
   if (!r) return {};
   const auto meshes = mesh::load_robot_meshes(ctx.loaded.scenario.robot, ctx.model, &ctx.loaded.sources, "robot.");
@@ -32,10 +34,13 @@ std::vector<std::filesystem::path> write_snapshots(TaskContext& ctx, const rende
   j["contact_sheets"] = list(files.contact_sheets);
   j["videos"] = list(files.videos);
   if (!files.video_note.empty()) j["video_note"] = files.video_note;
+  if (!files.not_drawn.empty()) j["not_drawn_after_end_s"] = files.not_drawn;
   ctx.run.set_field("snapshots", j);
-  std::vector<std::filesystem::path> shown;
-  for (const auto& p : files.contact_sheets.empty() ? files.frames : files.contact_sheets) shown.push_back(rel(p));
-  return shown;
+  SnapshotReport out;
+  for (const auto& p : files.contact_sheets.empty() ? files.frames : files.contact_sheets) out.shown.push_back(rel(p));
+  if (!files.not_drawn.empty())
+    out.note = fmt::format("Snapshots not drawn at {} s: the motion ends at {:.3f} s.", fmt::join(files.not_drawn, ", "), timeline.end);
+  return out;
 }
 
 }  // namespace blaberus::tasks

@@ -14,8 +14,13 @@ namespace blaberus::tasks {
 void validate_snapshots(const dsl::LoadedScenario& loaded, const model::Model& model, double start, double end);
 
 // Renders the block's frames under the run's snapshots/ and records them in the manifest
-// ("snapshots": frames, contact sheets, videos). Returns the paths, relative to the run
-// folder, to list in the report (contact sheets, or the frames when there is no sheet).
-std::vector<std::filesystem::path> write_snapshots(TaskContext& ctx, const render::Timeline& timeline);
+// ("snapshots": frames, contact sheets, videos, times not drawn). Returns the paths, relative to
+// the run folder, to list in the report (contact sheets, or the frames when there is no sheet),
+// and a sentence for the report when requested times lie past the end of the motion.
+struct SnapshotReport {
+  std::vector<std::filesystem::path> shown;
+  std::string note;  // "" or "Not drawn: 3 s (the motion ends at 0.183 s)."
+};
+SnapshotReport write_snapshots(TaskContext& ctx, const render::Timeline& timeline);
 
 }  // namespace blaberus::tasks

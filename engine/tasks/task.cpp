@@ -1,7 +1,11 @@
 #include "tasks/task.h"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <stdexcept>
+
+#include "common/errors.h"
 
 namespace blaberus::tasks {
 namespace {
@@ -38,5 +42,14 @@ model::Model compile_and_validate(const dsl::LoadedScenario& loaded) {
 }
 
 bool run_task(TaskContext& ctx) { return task_entry(ctx.loaded.scenario.task).run(ctx); }
+
+void fail_if_not_finished(const seam::RunResult& result, const TaskContext& ctx) {
+  using seam::RunStatus;
+  if (result.status != RunStatus::Faulted && result.status != RunStatus::Failed) return;
+  const std::string why = result.status == RunStatus::Faulted && !result.faults.empty()
+                              ? "on a fault (" + result.faults.front().str() + ")"
+                              : "on an error: " + result.error;
+  throw RunError(fmt::format("the run stopped {}; what it recorded until then is in {}", why, ctx.run.dir().string()));
+}
 
 }  // namespace blaberus::tasks

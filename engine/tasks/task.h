@@ -7,6 +7,7 @@
 #include "dsl/scenario.h"
 #include "model/model.h"
 #include "record/run_folder.h"
+#include "seam/run_loop.h"
 
 namespace blaberus::tasks {
 
@@ -40,8 +41,13 @@ const TaskEntry& task_entry(dsl::TaskKind kind);
 // it: everything that can be wrong with the input, found before a run folder exists.
 model::Model compile_and_validate(const dsl::LoadedScenario& loaded);
 
-// Runs the scenario's task. Returns false if it stopped early because `stop` was set.
+// Runs the scenario's task. Returns false if it stopped early because `stop` was set; throws
+// RunError when the run failed (a fault, an exception in the loop), after writing what it has.
 bool run_task(TaskContext& ctx);
+
+// For tasks that run a plant, once their outputs are written: a run that faulted or failed
+// throws RunError saying when and why, so the manifest says `failed` and the command exits 1.
+void fail_if_not_finished(const seam::RunResult& result, const TaskContext& ctx);
 
 // The tasks' own functions, named in the table.
 

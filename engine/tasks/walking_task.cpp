@@ -128,16 +128,18 @@ bool run_walking(TaskContext& ctx) {
   std::vector<std::filesystem::path> figures{"figures/joint_angles_" + s.walking.figure_leg + ".png", "figures/foot_paths.png",
                                               "figures/body_bounce.png", "figures/footfall.png"};
   const auto snaps = write_snapshots(ctx, snapshot_timeline(model, tr, rig.body_in_world()));
-  figures.insert(figures.end(), snaps.begin(), snaps.end());
+  figures.insert(figures.end(), snaps.shown.begin(), snaps.shown.end());
 
   record::Report rep;
   rep.title = fmt::format("Walking: {} ({}, {})", s.name, rig.label(), dsl::enum_name(s.walking.mode));
   rep.summary = result.summary() + ".";
   for (const auto& f : result.faults) rep.summary += "\n- " + f.str();
-  if (const auto note = run.recording_note(); !note.empty()) rep.summary += "\n\n" + note;
+  for (const auto& note : {snaps.note, run.recording_note()})
+    if (!note.empty()) rep.summary += "\n\n" + note;
   rep.metrics = report_metrics;
   rep.figures = figures;
   ctx.run.write_report(rep);
+  fail_if_not_finished(result, ctx);
   return result.status != seam::RunStatus::Interrupted;
 }
 

@@ -261,7 +261,7 @@ bool run_workspace(TaskContext& ctx) {
       "(body-aligned axes). Point clouds: workspace_<leg>.csv; extents: workspace_extents.json.",
       ctx.model.name, ctx.model.rom_set, w.samples_per_joint, ctx.model.fingerprint);
   const auto snapshots = write_snapshots(ctx, sweep_timeline(ctx.model, w.legs));
-  figures.insert(figures.end(), snapshots.begin(), snapshots.end());
+  figures.insert(figures.end(), snapshots.shown.begin(), snapshots.shown.end());
   rep.metrics = metrics;
   rep.figures = figures;
   ctx.run.write_report(rep);

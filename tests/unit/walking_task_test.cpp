@@ -68,12 +68,24 @@ TEST(WalkingTask, TheSameControllerDrivesTheKinematicPlant) {
   for (const auto& [name, j] : m["joints"].items()) EXPECT_LT(j["max_abs_deg"].get<double>(), 3.0) << name;
 }
 
-TEST(WalkingTask, AFaultIsWrittenToEventsAndTheManifestAsItIsRaised) {
+TEST(WalkingTask, AFaultedRunFailsExitsOneAndDrawsNothingPastTheFault) {
   const auto dir = test::fresh_temp_dir("fault");
-  // Near-critical damping of the explicit spring-damper ground: the light tibia diverges.
+  // Near-critical damping of the explicit spring-damper ground: the light tibia diverges at
+  // about 0.18 s; a snapshot is asked for at 3 s.
   const auto r = test::run_cli("run scenarios/ground_walking_tripod.yaml --set dynamics.ground.model=spring_damper "
-                               "--set \"dynamics.ground.damping=600 N*s/m\" --set walking.duration=1s --set walking.settle=0.5s "
-                               "--set render.at=[] --out " + dir.string());
+                               "--set \"dynamics.ground.damping=600 N*s/m\" --set walking.duration=3.5s "
+                               "--set \"render.at=[0.1 s, 3 s]\" --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("run failed: the run stopped on a fault (t=0.183 s: the simulation diverged: joint RF.ft"), std::string::npos)
+      << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "snapshots/iso_0.100s.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "snapshots/iso_3.000s.png")) << "no frame past the fault";
+  for (const auto& f : std::filesystem::recursive_directory_iterator(dir))
+    EXPECT_NE(f.path().extension(), ".partial") << f.path();
+  std::ifstream report(dir / "report.md");
+  std::stringstream rs;
+  rs << report.rdbuf();
+  EXPECT_NE(rs.str().find("Snapshots not drawn at 3 s"), std::string::npos) << rs.str();
   std::ifstream events(dir / "events.jsonl");
   ASSERT_TRUE(events.good()) << r.output;
   std::string line, fault_line;
@@ -85,6 +97,9 @@ TEST(WalkingTask, AFaultIsWrittenToEventsAndTheManifestAsItIsRaised) {
   EXPECT_LT(ev["t"].get<double>(), 1.0);
   std::ifstream in(dir / "manifest.json");
   const auto manifest = nlohmann::json::parse(in);
+  EXPECT_EQ(manifest["status"], "failed");
+  EXPECT_NE(manifest["error"].get<std::string>().find("diverged"), std::string::npos);
+  EXPECT_EQ(manifest["snapshots"]["not_drawn_after_end_s"], nlohmann::json::array({3.0}));
   ASSERT_TRUE(manifest.contains("faults")) << manifest.dump(1);
   ASSERT_EQ(manifest["faults"].size(), 1u);
   EXPECT_EQ(manifest["faults"][0]["message"], ev["message"]);
