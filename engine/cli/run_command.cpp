@@ -15,7 +15,9 @@ namespace blaberus::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_sigint(int) { g_stop = true; }
+// Ctrl-C, and SIGTERM from Slurm, CI or `timeout`: the run stops at the next control tick,
+// closes its files, writes its report and is marked interrupted.
+extern "C" void on_stop_signal(int) { g_stop = true; }
 
 }  // namespace
 
@@ -35,7 +37,8 @@ std::filesystem::path run_scenario(const RunArgs& a) {
                   {"seed", loaded.scenario.seed},
                   {"scenario", dsl::resolved_json(loaded.scenario)}});
   if (!a.quiet) fmt::print("run {}: {}\n", loaded.scenario.name, run.dir().string());
-  std::signal(SIGINT, on_sigint);
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   Progress progress;
   tasks::TaskContext ctx{loaded, model, run, progress, g_stop};
   try {
