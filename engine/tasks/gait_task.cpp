@@ -13,6 +13,7 @@
 #include "record/signal_scheme.h"
 #include "tasks/figure_formats.h"
 #include "tasks/footfall_figure.h"
+#include "tasks/snapshots.h"
 #include "tasks/task.h"
 
 namespace blaberus::tasks {
@@ -169,6 +170,7 @@ void validate_gait(const dsl::LoadedScenario& loaded, const model::Model& model)
   if (!diags.empty()) throw InputError(std::move(diags));
   assemble::backend_for(loaded).validate(loaded, model);
   (void)assemble::plan_gait(loaded, model);  // the workspace check: InputError before a run folder exists
+  validate_snapshots(loaded, model, 0.0, g.duration.si);
 }
 
 bool run_gait(TaskContext& ctx) {
@@ -182,9 +184,12 @@ bool run_gait(TaskContext& ctx) {
 
   record::SignalRegistry registry;
   const int decimation = static_cast<int>(std::llround(s.gait.control_rate.si / s.gait.log_rate.si));
-  assemble::ControllerRun run(ctx.loaded, model, plan, registry, {decimation, {"leg.**"}, ctx.run.dir(), s.output.signals});
+  assemble::ControllerRun run(ctx.loaded, model, plan, registry, {decimation, {"leg.**", "joint.**"}, ctx.run.dir(), s.output.signals});
   const auto result = run.run({.duration = s.gait.duration.si, .duration_key = "gait.duration", .stop = &ctx.stop, .folder = &ctx.run});
   const GaitRun r = gait_run(run, result, model);
+  // The motion for the render block, held at the origin like the kinematic plant's body.
+  const auto trace = analysis::walking_trace_from_signals(run.memory(), run.rig().plant().layout(), false);
+  const auto snaps = write_snapshots(ctx, trace_timeline(model, trace, false));
   write_events_csv(ctx.run.file("gait_events.csv"), model, r.events);
 
   const auto gm = analysis::gait_metrics(r.events, static_cast<int>(model.legs.size()), s.gait.settle_threshold, r.end_time);
@@ -228,6 +233,8 @@ bool run_gait(TaskContext& ctx) {
   rep.summary = summary;
   rep.metrics = metrics;
   rep.figures = {"figures/footfall.png", "figures/foot_paths.png", "figures/pep_targets.png"};
+  rep.figures.insert(rep.figures.end(), snaps.shown.begin(), snaps.shown.end());
+  if (!snaps.note.empty()) rep.summary += "\n\n" + snaps.note;
   ctx.run.write_report(rep);
   fail_if_not_finished(r.run, ctx);
   return r.run.status != seam::RunStatus::Interrupted;

@@ -43,4 +43,34 @@ SnapshotReport write_snapshots(TaskContext& ctx, const render::Timeline& timelin
   return out;
 }
 
+render::Timeline trace_timeline(const model::Model& model, const analysis::WalkingTrace& tr, bool body_in_world) {
+  render::Timeline tl;
+  tl.start = 0;
+  tl.end = tr.t.empty() ? 0.0 : tr.t.back();
+  tl.pose = [&model, &tr, body_in_world](double t) {
+    render::RobotPose p;
+    std::size_t k = 0;
+    while (k + 1 < tr.t.size() && tr.t[k + 1] <= t) ++k;
+    for (const auto& leg : model.legs) {
+      std::vector<double> q;
+      for (int j = 0; j < leg.dof(); ++j) {
+        const auto& col = tr.q[static_cast<std::size_t>(leg.first_joint + j)];
+        q.push_back(col.empty() ? 0.0 : col[k]);
+      }
+      p.q.push_back(q);
+      p.contact.push_back(tr.foot_contact.empty() ? 0 : tr.foot_contact[static_cast<std::size_t>(leg.index)][k]);
+    }
+    p.rest_on_ground = !body_in_world;
+    if (body_in_world && k < tr.body_pos.size()) {
+      const auto& r = tr.body_rpy[k];
+      p.body.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+                         Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
+                            .toRotationMatrix();
+      p.body.translation() = tr.body_pos[k];
+    }
+    return p;
+  };
+  return tl;
+}
+
 }  // namespace blaberus::tasks

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "analysis/walking_trace.h"
 #include "render/robot_pose.h"
 #include "tasks/task.h"
 
@@ -22,5 +23,10 @@ struct SnapshotReport {
   std::string note;  // "" or "Not drawn: 3 s (the motion ends at 0.183 s)."
 };
 SnapshotReport write_snapshots(TaskContext& ctx, const render::Timeline& timeline);
+
+// A recorded run's motion from its trace: the joint angles at each logged sample, the feet's
+// contact if recorded, and the body where the plant put it (`body_in_world`) or resting on the
+// ground for a plant without a world. The timeline refers to `model` and `trace`.
+render::Timeline trace_timeline(const model::Model& model, const analysis::WalkingTrace& trace, bool body_in_world);
 
 }  // namespace blaberus::tasks

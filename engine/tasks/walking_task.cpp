@@ -22,38 +22,6 @@ namespace {
 
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-// The snapshots' motion, from the trace: the body where the plant put it, or resting on the
-// ground for a plant without a world.
-render::Timeline snapshot_timeline(const model::Model& model, const analysis::WalkingTrace& tr, bool body_in_world) {
-  render::Timeline tl;
-  tl.start = 0;
-  tl.end = tr.t.empty() ? 0.0 : tr.t.back();
-  tl.pose = [&model, &tr, body_in_world](double t) {
-    render::RobotPose p;
-    std::size_t k = 0;
-    while (k + 1 < tr.t.size() && tr.t[k + 1] <= t) ++k;
-    for (const auto& leg : model.legs) {
-      std::vector<double> q;
-      for (int j = 0; j < leg.dof(); ++j) {
-        const auto& col = tr.q[static_cast<std::size_t>(leg.first_joint + j)];
-        q.push_back(col.empty() ? 0.0 : col[k]);
-      }
-      p.q.push_back(q);
-      p.contact.push_back(tr.foot_contact.empty() ? 0 : tr.foot_contact[static_cast<std::size_t>(leg.index)][k]);
-    }
-    p.rest_on_ground = !body_in_world;
-    if (body_in_world && k < tr.body_pos.size()) {
-      const auto& r = tr.body_rpy[k];
-      p.body.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
-                         Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
-                            .toRotationMatrix();
-      p.body.translation() = tr.body_pos[k];
-    }
-    return p;
-  };
-  return tl;
-}
-
 }  // namespace
 
 const std::vector<std::string>& walking_analysed_signals() {
@@ -127,7 +95,7 @@ bool run_walking(TaskContext& ctx) {
   write_walking_figures(tr, ctx.run.figures_dir(), figure_formats(s.output), s.walking.figure_leg);
   std::vector<std::filesystem::path> figures{"figures/joint_angles_" + s.walking.figure_leg + ".png", "figures/foot_paths.png",
                                               "figures/body_bounce.png", "figures/footfall.png"};
-  const auto snaps = write_snapshots(ctx, snapshot_timeline(model, tr, rig.body_in_world()));
+  const auto snaps = write_snapshots(ctx, trace_timeline(model, tr, rig.body_in_world()));
   figures.insert(figures.end(), snaps.shown.begin(), snaps.shown.end());
 
   record::Report rep;

@@ -93,6 +93,29 @@ TEST(GaitCli, RunWritesMetricsFiguresAndEvents) {
   std::filesystem::remove_all(out);
 }
 
+TEST(GaitCli, ARenderBlockDrawsTheGaitsMotion) {
+  const auto out = test::fresh_temp_dir("gait-render");
+  const auto res = test::run_cli("run scenarios/gait_tripod.yaml --set gait.duration=1.2s --set \"render={at: [0.6 s], views: [iso, side]}\" "
+                                 "--out '" + out.string() + "'");
+  ASSERT_EQ(res.exit_code, 0) << res.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "snapshots/iso_0.600s.png"));
+  EXPECT_TRUE(std::filesystem::exists(out / "snapshots/side_0.600s.png"));
+  std::ifstream in(out / "manifest.json");
+  EXPECT_EQ(nlohmann::json::parse(in)["snapshots"]["frames"].size(), 2u);
+  const auto late = test::run_cli("validate scenarios/gait_tripod.yaml --set gait.duration=1.2s --set 'render={at: [2 s]}'");
+  EXPECT_EQ(late.exit_code, 2) << late.output;
+  EXPECT_NE(late.output.find("render.at"), std::string::npos) << late.output;
+  std::filesystem::remove_all(out);
+}
+
+TEST(GaitCli, ABackendOtherThanKinematicIsRefusedNotIgnored) {
+  const auto dir = test::fresh_temp_dir("gait-bullet");
+  const auto res = test::run_cli("run scenarios/gait_tripod.yaml --set backend=bullet --out '" + dir.string() + "'");
+  EXPECT_EQ(res.exit_code, 2) << res.output;
+  EXPECT_NE(res.output.find("'backend': the gait task runs on the kinematic plant"), std::string::npos) << res.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "manifest.json"));
+}
+
 TEST(GaitCli, MalformedGaitInputExitsTwoNamingTheKey) {
   const auto phases = test::run_cli("validate scenarios/gait_cruse.yaml --set 'gait.cruse.initial_phases=[0.1, 0.2]'");
   EXPECT_EQ(phases.exit_code, 2) << phases.output;
