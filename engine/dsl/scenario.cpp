@@ -60,13 +60,34 @@ nlohmann::json params_schema() {
   return s;
 }
 
+// `required` taken out everywhere below: what an overlay leaves out comes from its base.
+nlohmann::json without_required(const nlohmann::json& s) {
+  if (s.is_object()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [k, v] : s.items())
+      if (k != "required") out[k] = without_required(v);
+    return out;
+  }
+  if (s.is_array()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& v : s) out.push_back(without_required(v));
+    return out;
+  }
+  return s;
+}
+
+// A document with `extends` is an overlay on its base: every key it does write is checked as
+// usual, but none is required, since the base (merged before typing) supplies them. Without
+// `extends` the document is complete and its required keys must be there.
+nlohmann::json overlay_or_complete(const nlohmann::json& complete) {
+  return {{"if", {{"type", "object"}, {"required", {"extends"}}}}, {"then", without_required(complete)}, {"else", complete}};
+}
+
 }  // namespace
 
 nlohmann::json scenario_schema() {
   using nlohmann::json;
   json s = schema_of<Scenario>();
-  s["$schema"] = "https://json-schema.org/draft/2020-12/schema";
-  s["title"] = "blaberus scenario";
   // `extends` is consumed before typing, so it only appears in raw files.
   s["properties"]["extends"] = extends_schema();
   s["properties"]["params"] = params_schema();
@@ -75,22 +96,28 @@ nlohmann::json scenario_schema() {
   robot["properties"]["extends"] = extends_schema();
   robot["properties"]["params"] = params_schema();
   json any = json::array();
-  any.push_back(robot);
+  any.push_back(overlay_or_complete(robot));
   any.push_back(json{{"type", "string"}});
   json r = json::object();
   r["anyOf"] = any;
   r["description"] = "a robot file (relative to this file) or a robot description";
   s["properties"]["robot"] = r;
-  return s;
+  json out = overlay_or_complete(s);
+  out["$schema"] = "https://json-schema.org/draft/2020-12/schema";
+  out["title"] = "blaberus scenario";
+  out["description"] = "A scenario file. A file with `extends` is an overlay on its base, so it may leave out required keys.";
+  return out;
 }
 
 nlohmann::json robot_schema() {
   nlohmann::json s = schema_of<RobotConfig>();
-  s["$schema"] = "https://json-schema.org/draft/2020-12/schema";
-  s["title"] = "blaberus robot file";
   s["properties"]["extends"] = extends_schema();
   s["properties"]["params"] = params_schema();
-  return s;
+  nlohmann::json out = overlay_or_complete(s);
+  out["$schema"] = "https://json-schema.org/draft/2020-12/schema";
+  out["title"] = "blaberus robot file";
+  out["description"] = "A robot file. A file with `extends` is an overlay on its base, so it may leave out required keys.";
+  return out;
 }
 
 nlohmann::json resolved_json(const Scenario& s) { return dump_value(s); }

@@ -2,8 +2,10 @@
 # `blaberus schema` and `blaberus schema --robot` against the shipped files, with Debian's
 # python3-jsonschema (Draft 2020-12) and python3-yaml:
 #   - both schemas are valid Draft 2020-12 schemas;
-#   - every scenarios/*.yaml (as written, yaml.safe_load) is valid against the scenario schema;
-#   - every scenarios/robots/*.yaml is valid against the robot schema;
+#   - every scenarios/*.yaml (as written, yaml.safe_load) is valid against the scenario schema
+#     exactly as `blaberus schema` publishes it (a file that `extends` another is an overlay: the
+#     schema itself lets it leave out the keys its base supplies);
+#   - every scenarios/robots/*.yaml is valid against the robot schema, likewise;
 #   - the `blaberus resolve --json` output of every scenario is valid against the scenario schema
 #     (PyYAML reads 1e-6 without a dot as a string, so the raw check alone would miss numbers);
 #   - deliberately wrong documents (unknown keys, a wrong unit, a bad enum value) are REJECTED,
@@ -75,34 +77,6 @@ if failures:
     print("\n".join("FAIL: " + f for f in failures), file=sys.stderr)
     sys.exit(1)
 
-# A file that extends another is a partial document (an overlay): keys such as `task`, `robot`
-# or a leg's `femur` come from its base. The generated schemas mark them required regardless, so
-# those files are checked with every `required` relaxed (everything they do say is still checked),
-# and their merged result is checked in full through `blaberus resolve --json`.
-def relaxed(schema):
-    if isinstance(schema, dict):
-        return {k: relaxed(v) for k, v in schema.items()
-                if not (k == "required" and isinstance(v, list) and ("properties" in schema or schema.get("type") == "object"))}
-    if isinstance(schema, list):
-        return [relaxed(v) for v in schema]
-    return schema
-
-def required_missing(schema, doc, path=""):
-    """Required keys an overlay leaves out (for the note only)."""
-    out = []
-    if isinstance(schema, dict) and isinstance(doc, dict):
-        out += [path + k for k in schema.get("required", []) if k not in doc]
-        for k, v in doc.items():
-            sub = schema.get("properties", {}).get(k)
-            if sub is None and isinstance(schema.get("additionalProperties"), dict):
-                sub = schema["additionalProperties"]
-            for alt in ([sub] if sub is not None else []) + (sub.get("anyOf", []) if isinstance(sub, dict) else []):
-                out += required_missing(alt, v, path + k + ".")
-    return sorted(set(out))
-
-partial_scenario_schema = relaxed(scenario_schema)
-partial_robot_schema = relaxed(robot_schema)
-
 def errors(schema, doc):
     v = Draft202012Validator(schema)
     return sorted(v.iter_errors(doc), key=lambda e: list(e.absolute_path))
@@ -119,28 +93,21 @@ def check(label, schema, doc):
     if errs:
         failures.append(f"{label} is not valid against the schema:\n" + "\n".join(describe(e) for e in errs[:10]))
 
-def check_raw(f, schema, partial):
+def check_raw(f, schema):
     with open(f) as fh:
         doc = yaml.safe_load(fh)
-    if isinstance(doc, dict) and "extends" in doc:
-        missing = required_missing(schema, doc)
-        if missing:
-            print(f"note: {os.path.basename(f)} extends another file and leaves out required key(s) "
-                  f"{', '.join(missing)}; checked with 'required' relaxed, its resolved form in full")
-        check(f + " (raw, extends)", partial, doc)
-    else:
-        check(f + " (raw)", schema, doc)
+    check(f + " (raw)", schema, doc)
 
 def resolved(name):
     with open(os.path.join(resolved_dir, name + ".json")) as fh:
         return json.load(fh)
 
 for f in scenarios:
-    check_raw(f, scenario_schema, partial_scenario_schema)
+    check_raw(f, scenario_schema)
     check(f"blaberus resolve {os.path.basename(f)} --json", scenario_schema, resolved(os.path.basename(f)[:-len(".yaml")]))
 
 for f in robots:
-    check_raw(f, robot_schema, partial_robot_schema)
+    check_raw(f, robot_schema)
     # The robot file resolved (extends merged, params evaluated) inside a minimal scenario.
     doc = resolved("robot-" + os.path.basename(f)[:-len(".yaml")])
     check(f"blaberus resolve of a scenario using {os.path.basename(f)}", scenario_schema, doc)
@@ -170,6 +137,8 @@ bad_docs = [
     ("text where a whole number is required", scenario_schema,
      mutated(good, lambda d: d["workspace"].__setitem__("samples_per_joint", "many"))),
     ("missing required key 'task'", scenario_schema, mutated(good, lambda d: d.pop("task"))),
+    ("an overlay (extends) with an unknown key", scenario_schema,
+     {"extends": "base.yaml", "workspace": {"samples_per_jiont": 5}}),
     ("unknown key in a robot file", robot_schema, mutated(good_robot, lambda d: d.__setitem__("nmae", "x"))),
     ("a robot file missing 'legs'", robot_schema, mutated(good_robot, lambda d: d.pop("legs"))),
 ]

@@ -112,11 +112,16 @@ TEST_F(TempFiles, CompactQuantityListsAndEnumsWithNearMisses) {
 }
 
 TEST(Schema, EveryScenarioKeyIsInTheSchemaAndUnknownKeysAreClosed) {
-  const auto s = scenario_schema();
+  const auto top = scenario_schema();
+  // A complete file (no extends) must have its required keys; an overlay (extends) need not.
+  EXPECT_EQ(top["if"]["required"], nlohmann::json::array({"extends"}));
+  const auto& s = top["else"];
   EXPECT_EQ(s["additionalProperties"], false);
   EXPECT_TRUE(s["properties"].contains("workspace"));
   EXPECT_TRUE(s["properties"]["workspace"]["properties"].contains("samples_per_joint"));
   EXPECT_EQ(s["required"], nlohmann::json::array({"schema_version", "task", "robot"}));
+  EXPECT_FALSE(top["then"].contains("required"));
+  EXPECT_EQ(top["then"]["additionalProperties"], false) << "an overlay's keys are still checked";
 }
 
 TEST(Resolve, DumpRoundTripsThroughTheParser) {
