@@ -5,7 +5,10 @@
 
 #include "cli/commands.h"
 #include "dsl/scenario.h"
+#include "dsl/tree.h"
+#include "mesh/robot_meshes.h"
 #include "model/model.h"
+#include "pneumatics/pneumatic_model.h"
 #include "tasks/task.h"
 
 namespace blaberus::cli {
@@ -15,6 +18,7 @@ struct ScenarioArgs {
   std::vector<std::string> files;
   std::vector<std::string> sets;
   bool json = false;
+  bool robot = false;  // validate: the files are robot files
 };
 
 std::vector<dsl::Override> overrides(const std::vector<std::string>& sets) {
@@ -30,12 +34,38 @@ dsl::LoadedScenario check(const std::string& file, const std::vector<dsl::Overri
   return loaded;
 }
 
+// A robot file (scenarios/robots/*.yaml) has no task and describes legs: told apart by its keys,
+// so `blaberus validate scenarios/robots/*.yaml` checks them as what they are.
+bool looks_like_robot_file(const std::string& file) {
+  const dsl::Node tree = dsl::parse_yaml_file(file);
+  if (!tree.is_map() || tree.find("task")) return false;
+  for (const char* key : {"legs", "rom", "default_rom", "body", "pneumatics", "meshes"})
+    if (tree.find(key)) return true;
+  return false;
+}
+
+// Types the robot file and compiles its model under every ROM set it names, its pneumatics and
+// its meshes: "valid" means any scenario could use it.
+void check_robot(const std::string& file, const std::vector<std::string>& sets) {
+  dsl::SourceMap sources;
+  const auto cfg = dsl::load_robot(file, overrides(sets), &sources);
+  const auto model = model::compile_model(cfg, "", &sources);
+  for (const auto& [set, rom] : cfg.rom) (void)model::compile_model(cfg, set, &sources);
+  if (cfg.pneumatics) (void)pneumatics::compile_pneumatics(*cfg.pneumatics, model, dsl::ForceModelKind::Sarosi, &sources);
+  (void)mesh::load_robot_meshes(cfg, model, &sources, "robot.");
+}
+
 void run_validate(const ScenarioArgs& a) {
   int bad = 0;
   for (const auto& f : a.files) {
     try {
-      check(f, overrides(a.sets));
-      fmt::print("{}: ok\n", f);
+      if (a.robot || looks_like_robot_file(f)) {
+        check_robot(f, a.sets);
+        fmt::print("{}: ok (robot file)\n", f);
+      } else {
+        check(f, overrides(a.sets));
+        fmt::print("{}: ok\n", f);
+      }
     } catch (const InputError& e) {
       std::cerr << e.what() << "\n";
       ++bad;
@@ -62,10 +92,13 @@ void run_resolve(const ScenarioArgs& a) {
 
 void add_scenario_commands(CLI::App& app) {
   auto args = std::make_shared<ScenarioArgs>();
-  auto* v = app.add_subcommand("validate", "Check scenario files without running them (exit 2 if any has errors).\n"
-                                           "Example: blaberus validate scenarios/*.yaml");
-  v->add_option("files", args->files, "scenario files")->required()->check(CLI::ExistingFile);
-  v->add_option("--set", args->sets, "override a key, e.g. workspace.samples_per_joint=5");
+  auto* v = app.add_subcommand("validate", "Check scenario and robot files without running them (exit 2 if any has errors).\n"
+                                           "Example: blaberus validate scenarios/*.yaml scenarios/robots/*.yaml");
+  v->add_option("files", args->files, "scenario or robot files (a file without `task` that describes legs is a robot file)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  v->add_option("--set", args->sets, "override a key, e.g. workspace.samples_per_joint=5 (robot.legs.front.femur=5in for a robot file)");
+  v->add_flag("--robot", args->robot, "the files are robot files");
   v->callback([args] { run_validate(*args); });
 
   auto rargs = std::make_shared<ScenarioArgs>();

@@ -27,8 +27,21 @@ static std::string join(const std::vector<Diagnostic>& d) {
   return s;
 }
 
-InputError::InputError(std::vector<Diagnostic> diags)
-    : std::runtime_error(join(diags)), diags_(std::move(diags)) {}
+// The same problem found twice (a leg type checked for both its legs) is said once.
+static std::vector<Diagnostic> distinct(std::vector<Diagnostic> diags) {
+  std::vector<Diagnostic> out;
+  for (auto& d : diags) {
+    const std::string text = d.str();
+    bool seen = false;
+    for (const auto& o : out) seen = seen || o.str() == text;
+    if (!seen) out.push_back(std::move(d));
+  }
+  return out;
+}
+
+InputError::InputError(std::vector<Diagnostic> diags) : InputError(distinct(std::move(diags)), 0) {}
+
+InputError::InputError(std::vector<Diagnostic> diags, int) : std::runtime_error(join(diags)), diags_(std::move(diags)) {}
 
 // Built field by field and out of line: brace-initialising a vector<Diagnostic> in every caller
 // is what makes GCC 12 warn falsely (-Wmaybe-uninitialized) at -O2.

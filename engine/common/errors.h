@@ -34,6 +34,7 @@ class InputError : public std::runtime_error {
   const std::vector<Diagnostic>& diagnostics() const { return diags_; }
 
  private:
+  InputError(std::vector<Diagnostic> distinct_diags, int);  // already without repeats
   std::vector<Diagnostic> diags_;
 };
 
