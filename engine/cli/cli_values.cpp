@@ -1,8 +1,14 @@
 #include "cli/cli_values.h"
 
+#include <filesystem>
+
+#include "common/version.h"
+
 #include "dsl/scenario.h"
 
 namespace blaberus::cli {
+
+std::string shipped_robot_file() { return (std::filesystem::path(kSourceRoot) / "scenarios/robots/robot5.yaml").string(); }
 
 RobotArgsLoaded load_robot_args(const std::string& file, const std::vector<std::string>& sets, const std::string& rom,
                                 const std::string& rom_key) {

@@ -12,7 +12,7 @@ namespace blaberus::cli {
 namespace {
 
 struct ExportArgs {
-  std::string robot = "scenarios/robots/robot5.yaml";
+  std::string robot = shipped_robot_file();
   std::string out;
   std::string rom;
   std::string mesh_prefix;
@@ -37,7 +37,7 @@ void add_export_command(CLI::App& app) {
   c->require_subcommand(1);
   auto* u = c->add_subcommand("urdf", "Write the robot as URDF (links, joints with ROM limits, inertias, meshes) for RViz and Gazebo.\n"
                                       "Example: blaberus export urdf --robot scenarios/robots/robot5.yaml -o robot5.urdf");
-  u->add_option("--robot", a->robot, "robot file")->capture_default_str();
+  u->add_option("--robot", a->robot, "robot file")->capture_default_str()->check(CLI::ExistingFile);
   u->add_option("-o,--out", a->out, "URDF file to write")->required();
   u->add_option("--rom", a->rom, "ROM set for the joint limits (default: the robot's default_rom)");
   u->add_option("--mesh-prefix", a->mesh_prefix, "write mesh files as PREFIX + file name (e.g. package://robot5_description/meshes/)");

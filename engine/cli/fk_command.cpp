@@ -14,7 +14,7 @@ namespace blaberus::cli {
 namespace {
 
 struct FkArgs {
-  std::string robot = "scenarios/robots/robot5.yaml";
+  std::string robot = shipped_robot_file();
   std::string leg = "RF";
   std::string angles;
   std::string convention = "engine";
@@ -110,7 +110,7 @@ void add_fk_command(CLI::App& app) {
   auto* c = app.add_subcommand("fk", "Forward kinematics of one leg: foot and joint positions.\n"
                                      "Example: blaberus fk --robot scenarios/robots/robot5.yaml --leg RF \\\n"
                                      "           --angles \"gamma=-30deg beta=-50deg alpha=30deg cf=10deg ft=0deg\"");
-  c->add_option("--robot", args->robot, "robot file")->capture_default_str();
+  c->add_option("--robot", args->robot, "robot file")->capture_default_str()->check(CLI::ExistingFile);
   c->add_option("--leg", args->leg, "leg: RF, RM, RR, LF, LM, LR")->capture_default_str();
   c->add_option("--angles", args->angles, "every joint of the leg as name=angle with a unit")->required();
   c->add_option("--convention", args->convention, "convention of --angles: engine | appendix | yobotics | cockroach")

@@ -20,7 +20,7 @@ namespace {
 constexpr double kIn = 0.0254;
 
 struct SolveArgs {
-  std::string robot = "scenarios/robots/robot5.yaml";
+  std::string robot = shipped_robot_file();
   std::string leg = "RF";
   std::string target;
   std::string method = "mmp";
@@ -148,7 +148,7 @@ void add_ik_command(CLI::App& app) {
   auto s = std::make_shared<SolveArgs>();
   auto* solve = ik->add_subcommand("solve", "Joint angles for a foot target (BC frame), their status and FK.\n"
                                             "Example: blaberus ik solve --leg RF --target \"x=0in y=-10in z=-8.8125in\" --json");
-  solve->add_option("--robot", s->robot, "robot file")->capture_default_str();
+  solve->add_option("--robot", s->robot, "robot file")->capture_default_str()->check(CLI::ExistingFile);
   solve->add_option("--leg", s->leg, "leg: RF, RM, RR, LF, LM, LR")->capture_default_str();
   solve->add_option("--target", s->target, "foot target in the leg's BC frame, e.g. \"x=0in y=-10in z=-8.8125in\"")->required();
   solve->add_option("--method", s->method, "mmp (exact) or nn (a trained network, needs --weights)")->capture_default_str();

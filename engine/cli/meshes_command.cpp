@@ -11,7 +11,7 @@ namespace blaberus::cli {
 namespace {
 
 struct MeshesArgs {
-  std::string robot = "scenarios/robots/robot5.yaml";
+  std::string robot = shipped_robot_file();
   std::string out = "meshes/robot5";
   std::string format = "stl";
   std::string unit = "1 mm";
@@ -40,7 +40,7 @@ void add_meshes_command(CLI::App& app) {
   c->require_subcommand(1);
   auto* g = c->add_subcommand("generate", "Write the parametric meshes (body frame and every leg segment) built from a robot file's geometry.\n"
                                           "Example: blaberus meshes generate --robot scenarios/robots/robot5.yaml -o meshes/robot5");
-  g->add_option("--robot", a->robot, "robot file")->capture_default_str();
+  g->add_option("--robot", a->robot, "robot file")->capture_default_str()->check(CLI::ExistingFile);
   g->add_option("-o,--out", a->out, "folder to write into")->capture_default_str();
   g->add_option("--format", a->format, "stl | gltf | obj | ply")->capture_default_str();
   g->add_option("--unit", a->unit, "length of one file unit, e.g. '1 mm'")->capture_default_str();

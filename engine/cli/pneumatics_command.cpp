@@ -2,10 +2,14 @@
 // in-sample and leave-one-pressure-out errors, with the robot-file lines to paste.
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_values.h"
 #include "cli/commands.h"
+#include "common/version.h"
 #include "dsl/scenario.h"
 #include "pneumatics/force_map.h"
 
@@ -13,8 +17,8 @@ namespace blaberus::cli {
 namespace {
 
 struct FitArgs {
-  std::string data = "scenarios/data/festo_dmsp20_force_map.csv";
-  std::string robot = "scenarios/robots/robot5.yaml";
+  std::string data = (std::filesystem::path(kSourceRoot) / "scenarios/data/festo_dmsp20_force_map.csv").string();
+  std::string robot = shipped_robot_file();
   std::string muscle_type = "dmsp20";
   std::string nominal_length = "300 mm";
   std::string model = "all";
@@ -96,8 +100,8 @@ void add_pneumatics_command(CLI::App& app) {
   auto* f = p->add_subcommand("fit", "Fit the muscle force models to a measured force map (CSV) and report in-sample and\n"
                                      "leave-one-pressure-out RMSE.\n"
                                      "Example: blaberus pneumatics fit --data scenarios/data/festo_dmsp20_force_map.csv");
-  f->add_option("--data", args->data, "force map CSV: pressure_kPa (gauge), length_mm, force_N")->capture_default_str();
-  f->add_option("--robot", args->robot, "robot file whose muscle type gives r0, alpha0 and the stroke limits")->capture_default_str();
+  f->add_option("--data", args->data, "force map CSV: pressure_kPa (gauge), length_mm, force_N")->capture_default_str()->check(CLI::ExistingFile);
+  f->add_option("--robot", args->robot, "robot file whose muscle type gives r0, alpha0 and the stroke limits")->capture_default_str()->check(CLI::ExistingFile);
   f->add_option("--muscle-type", args->muscle_type, "muscle type in the robot file")->capture_default_str();
   f->add_option("--nominal-length", args->nominal_length, "rest length of the measured muscle")->capture_default_str();
   f->add_option("--model", args->model, "tondu_lopez | sarosi | all")->capture_default_str();

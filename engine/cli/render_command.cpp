@@ -6,6 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_values.h"
 #include "cli/commands.h"
 #include "common/errors.h"
 #include "dsl/scenario.h"
@@ -74,7 +75,7 @@ void render_pose(const RenderArgs& a, const std::vector<dsl::Override>& override
   if (a.out.empty()) throw InputError(SourceLoc{"-o", 0, 0}, "-o", "no output file", "give -o pose.png");
   auto cfg = config(a);
   cfg.overlays.time_label = false;
-  const auto robots = a.robots.empty() ? std::vector<std::string>{"scenarios/robots/robot5.yaml"} : a.robots;
+  const auto robots = a.robots.empty() ? std::vector<std::string>{shipped_robot_file()} : a.robots;
   std::vector<render::Image> panels;
   render::Renderer r;
   for (const auto& file : robots) {
@@ -142,7 +143,8 @@ void add_render_command(CLI::App& app) {
                                          "          blaberus render output/RUN --at 1.2s --view side\n"
                                          "          blaberus render --robot A.yaml --robot B.yaml --pose P.yaml --view top -o compare.png");
   c->add_option("run", a->run, "a finished run folder (re-render it at --at)");
-  c->add_option("--robot", a->robots, "robot file; give two or more to draw them side by side");
+  c->add_option("--robot", a->robots, "robot file; give two or more to draw them side by side (default: the shipped Robot V)")
+      ->check(CLI::ExistingFile);
   c->add_option("--pose", a->pose, "pose file (default: every joint at 0)");
   c->add_option("--at", a->at, "time in the run, e.g. 1.2s");
   c->add_option("--view", a->view, "iso | side | top | front")->capture_default_str();
