@@ -34,12 +34,13 @@ dsl::LoadedScenario check(const std::string& file, const std::vector<dsl::Overri
   return loaded;
 }
 
-// A robot file (scenarios/robots/*.yaml) has no task and describes legs: told apart by its keys,
-// so `blaberus validate scenarios/robots/*.yaml` checks them as what they are.
+// A robot file (scenarios/robots/*.yaml) has neither `task` nor `robot` and writes keys only a
+// robot has: told apart by them, so `blaberus validate scenarios/robots/*.yaml` checks robot
+// files as what they are. (`pneumatics` is in both: a scenario's run settings, a robot's muscles.)
 bool looks_like_robot_file(const std::string& file) {
   const dsl::Node tree = dsl::parse_yaml_file(file);
-  if (!tree.is_map() || tree.find("task")) return false;
-  for (const char* key : {"legs", "rom", "default_rom", "body", "pneumatics", "meshes"})
+  if (!tree.is_map() || tree.find("task") || tree.find("robot")) return false;
+  for (const char* key : {"legs", "rom", "default_rom", "body", "meshes"})
     if (tree.find(key)) return true;
   return false;
 }
