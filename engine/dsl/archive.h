@@ -324,7 +324,13 @@ class SchemaArchive {
   template <class T>
   void field(const char* key, T&, const char* doc, FieldOpts o = {}) {
     auto s = schema_of<T>();
-    s["description"] = doc;
+    std::string d = doc;
+    if (o.min || o.max) {
+      // The bounds read() enforces, for editors and readers (JSON Schema cannot compare "5 in").
+      s["x-range"] = {o.min ? nlohmann::json(o.min) : nlohmann::json(nullptr), o.max ? nlohmann::json(o.max) : nlohmann::json(nullptr)};
+      d += std::string(" (range: ") + (o.min ? o.min : "") + " .. " + (o.max ? o.max : "") + ")";
+    }
+    s["description"] = d;
     props[key] = s;
     if (o.required) required.push_back(key);
   }

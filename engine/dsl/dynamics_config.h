@@ -58,8 +58,8 @@ struct BulletSettingsConfig {
   void visit(A& a) {
     a.field("linear_damping", linear_damping, "btMultiBody linear damping (Bullet's default 0.04)", {.min = "0", .max = "1"});
     a.field("angular_damping", angular_damping, "btMultiBody angular damping (Bullet's default 0.04)", {.min = "0", .max = "1"});
-    a.field("max_applied_impulse", max_applied_impulse, "cap per constraint and step (Bullet's default 1000 N*s)", {.min = "1e-6 N*s"});
-    a.field("max_coordinate_velocity", max_coordinate_velocity, "cap on joint rates (Bullet's default 100 rad/s)", {.min = "0.1 rad/s"});
+    a.field("max_applied_impulse", max_applied_impulse, "cap per constraint and step (Bullet's default 1000 N*s)", {.min = "1e-6 N*s", .max = "1e6 N*s"});
+    a.field("max_coordinate_velocity", max_coordinate_velocity, "cap on joint rates (Bullet's default 100 rad/s)", {.min = "0.1 rad/s", .max = "1e5 rad/s"});
     a.field("solver_iterations", solver_iterations, "constraint solver iterations per step", {.min = "1", .max = "1000"});
   }
 };
@@ -69,8 +69,8 @@ struct DivergenceConfig {
   Energy max_kinetic_energy{200};
   template <class A>
   void visit(A& a) {
-    a.field("max_joint_velocity", max_joint_velocity, "a joint turning faster stops the run", {.min = "0.1 rad/s"});
-    a.field("max_kinetic_energy", max_kinetic_energy, "kinetic energy above this stops the run", {.min = "1e-6 J"});
+    a.field("max_joint_velocity", max_joint_velocity, "a joint turning faster stops the run", {.min = "0.1 rad/s", .max = "1e5 rad/s"});
+    a.field("max_kinetic_energy", max_kinetic_energy, "kinetic energy above this stops the run", {.min = "1e-6 J", .max = "1e9 J"});
   }
 };
 
@@ -91,7 +91,7 @@ struct DynamicsConfig {
   void visit(A& a) {
     a.field("physics_step", physics_step, "Bullet step; the control period must be a whole number of steps", {.min = "10 us", .max = "10 ms"});
     a.field("gravity", gravity, "along -z", {.min = "0 m/s^2", .max = "100 m/s^2"});
-    a.field("joint_damping", joint_damping, "viscous friction of every joint", {.min = "0 N*m*s/rad"});
+    a.field("joint_damping", joint_damping, "viscous friction of every joint", {.min = "0 N*m*s/rad", .max = "1000 N*m*s/rad"});
     a.field("joint_limits", joint_limits, "the active ROM set as hard joint limits");
     a.field("segment_radius", segment_radius, "radius of the segments' collision capsules", {.min = "0.1 mm", .max = "2 in"});
     a.field("segment_friction", segment_friction, "friction of segments and body against the ground", {.min = "0", .max = "5"});
@@ -127,7 +127,7 @@ struct InitialConfig {
   template <class A>
   void visit(A& a) {
     a.field("pose", pose, "pose file of the initial joint angles; default: the gait's first foot targets through IK");
-    a.field("body_height", body_height, "body origin above the ground at the start; default: the lowest foot at `drop` above it");
+    a.field("body_height", body_height, "body origin above the ground at the start; default: the lowest foot at `drop` above it", {.min = "0 m", .max = "10 m"});
     a.field("drop", drop, "the robot starts this far above the ground and drops (the seed's start)", {.min = "0 in", .max = "10 in"});
     a.field("precharge", precharge, "muscle pressures at the start: inverse_statics (hold the pose under gravity) | uniform | none");
     a.field("pressure", pressure, "gauge pressure of uniform precharge, and the co-contraction level of inverse_statics", {.min = "0 psi", .max = "150 psi"});
@@ -146,9 +146,9 @@ struct WalkingConfig {
   void visit(A& a) {
     a.field("mode", mode, "air (body held, feet free) | supported (a support carries part of the weight) | ground | standing (hold the pose)");
     a.field("duration", duration, "simulated time", {.min = "1 ms", .max = "100000 s"});
-    a.field("settle", settle, "metrics ignore the start up to this time", {.min = "0 s"});
+    a.field("settle", settle, "metrics ignore the start up to this time", {.min = "0 s", .max = "100000 s"});
     a.field("support_fraction", support_fraction, "supported: share of the weight the support carries", {.min = "0", .max = "1"});
-    a.field("air_clearance", air_clearance, "air: lowest reachable foot point above the ground", {.min = "0 in"});
+    a.field("air_clearance", air_clearance, "air: lowest reachable foot point above the ground", {.min = "0 in", .max = "1 m"});
     a.field("figure_leg", figure_leg, "leg of the joint-angle figure");
     a.field("initial", initial, "initial pose, height and muscle pressures");
   }

@@ -40,11 +40,11 @@ struct FootPathConfig {
   Length bulge = inches(0);
   template <class A>
   void visit(A& a) {
-    a.field("aep", aep, "anterior extreme position: x where stance starts");
-    a.field("pep", pep, "posterior extreme position: x where stance nominally ends");
-    a.field("ground", ground, "z of the foot in stance");
-    a.field("zmax", zmax, "highest z of the swing, reached midway (equation 31's Z_max)");
-    a.field("y", y, "the path plane y = const (right-side leg)");
+    a.field("aep", aep, "anterior extreme position: x where stance starts", {.min = "-1 m", .max = "1 m"});
+    a.field("pep", pep, "posterior extreme position: x where stance nominally ends", {.min = "-1 m", .max = "1 m"});
+    a.field("ground", ground, "z of the foot in stance", {.min = "-1 m", .max = "1 m"});
+    a.field("zmax", zmax, "highest z of the swing, reached midway (equation 31's Z_max)", {.min = "-1 m", .max = "1 m"});
+    a.field("y", y, "the path plane y = const (right-side leg)", {.min = "-1 m", .max = "1 m"});
     a.field("bulge", bulge, "outward swing bulge in y at mid-swing (0: the seed's planar path)", {.min = "0 in", .max = "4 in"});
   }
 };
@@ -64,9 +64,9 @@ struct MechanismMagnitudes {
   Length m1 = inches(-2.0), m2 = inches(2.0), m5 = inches(0.5);
   template <class A>
   void visit(A& a) {
-    a.field("m1", m1, "PEP shift mechanism 1 sends while active (negative: backward, inhibits swing)");
-    a.field("m2", m2, "PEP shift mechanism 2 sends while active (positive: forward, excites swing)");
-    a.field("m5", m5, "PEP shift mechanism 5 sends at the PEP, before the 0.5 of the appendix code");
+    a.field("m1", m1, "PEP shift mechanism 1 sends while active (negative: backward, inhibits swing)", {.min = "-1 m", .max = "1 m"});
+    a.field("m2", m2, "PEP shift mechanism 2 sends while active (positive: forward, excites swing)", {.min = "-1 m", .max = "1 m"});
+    a.field("m5", m5, "PEP shift mechanism 5 sends at the PEP, before the 0.5 of the appendix code", {.min = "-1 m", .max = "1 m"});
   }
 };
 
@@ -87,7 +87,7 @@ struct CruseConfig {
     a.field("ipsilateral", ipsilateral, "scaling factors of same-side connections (table 7)");
     a.field("contralateral", contralateral, "scaling factors of cross connections (table 7)");
     a.field("magnitudes", magnitudes, "PEP shift each mechanism sends before scaling (the seed gives none)");
-    a.field("min_stroke", min_stroke, "a PEP target is clamped at least this far behind the AEP", {.min = "0.05 in"});
+    a.field("min_stroke", min_stroke, "a PEP target is clamped at least this far behind the AEP", {.min = "0.05 in", .max = "1 m"});
     a.field("initial_phases", initial_phases, "start phase of each leg RF, RM, RR, LF, LM, LR in cycles [0, 1); empty: random from the scenario seed", {.min = "0", .max = "1"});
   }
 };
@@ -97,7 +97,7 @@ struct TripodConfig {
   double stance_fraction = 0.5;
   template <class A>
   void visit(A& a) {
-    a.field("period", period, "cycle period of every leg", {.min = "10 ms"});
+    a.field("period", period, "cycle period of every leg", {.min = "10 ms", .max = "100 s"});
     a.field("stance_fraction", stance_fraction, "share of the cycle in stance (duty factor)", {.min = "0.05", .max = "0.95"});
   }
 };
@@ -117,8 +117,8 @@ struct TimelineEvent {
   std::optional<Velocity> speed;
   template <class A>
   void visit(A& a) {
-    a.field("at", at, "when the event happens", {.required = true, .min = "0 s"});
-    a.field("speed", speed, "new commanded stance speed");
+    a.field("at", at, "when the event happens", {.required = true, .min = "0 s", .max = "100000 s"});
+    a.field("speed", speed, "new commanded stance speed", {.min = "0.01 in/s", .max = "200 in/s"});
   }
 };
 

@@ -61,9 +61,9 @@ struct GridBoxConfig {
   Length spacing = inches(0.5);
   template <class A>
   void visit(A& a) {
-    a.field("x", x, "x range [min, max] of the box", {.required = true});
-    a.field("y", y, "y range [min, max] (right-side leg)", {.required = true});
-    a.field("z", z, "z range [min, max]", {.required = true});
+    a.field("x", x, "x range [min, max] of the box", {.required = true, .min = "-1 m", .max = "1 m"});
+    a.field("y", y, "y range [min, max] (right-side leg)", {.required = true, .min = "-1 m", .max = "1 m"});
+    a.field("z", z, "z range [min, max]", {.required = true, .min = "-1 m", .max = "1 m"});
     a.field("spacing", spacing, "distance between grid points", {.min = "0.01 in", .max = "10 in"});
   }
 };
@@ -118,7 +118,7 @@ struct IkValidationTaskConfig {
     a.field("legs", legs, "right-side legs whose seed paths are run (RF, RM, RR)");
     a.field("methods", methods, "IK methods compared: nn | mmp");
     a.field("samples", samples, "points around each closed foot path", {.min = "8", .max = "100000"});
-    a.field("period", period, "duration of one loop around the path", {.min = "1 ms"});
+    a.field("period", period, "duration of one loop around the path", {.min = "1 ms", .max = "100 s"});
     a.field("seed_networks", seed_networks, "the seed's printed networks per leg type, evaluated beside ours");
     a.field("rom", rom, "named ROM set; default: the robot's default_rom");
   }

@@ -18,8 +18,8 @@ struct MeshOffsetConfig {
   std::array<Angle, 3> rotation{};  // roll, pitch, yaw
   template <class A>
   void visit(A& a) {
-    a.field("translation", translation, "where the mesh origin sits in the segment frame");
-    a.field("rotation", rotation, "roll, pitch, yaw of the mesh about the segment's x, y, z axes (applied in that order)");
+    a.field("translation", translation, "where the mesh origin sits in the segment frame", {.min = "-10 m", .max = "10 m"});
+    a.field("rotation", rotation, "roll, pitch, yaw of the mesh about the segment's x, y, z axes (applied in that order)", {.min = "-360 deg", .max = "360 deg"});
   }
 };
 

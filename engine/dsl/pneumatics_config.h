@@ -63,12 +63,12 @@ struct SarosiConfig {
   double min_contraction = 0.0;
   template <class A>
   void visit(A& a_) {
-    a_.field("a", a, "coefficient of p in the exponential term (force per gauge pressure)", {.required = true});
-    a_.field("b", b, "constant of the exponential term", {.required = true});
+    a_.field("a", a, "coefficient of p in the exponential term (force per gauge pressure)", {.required = true, .min = "-1 m^2", .max = "1 m^2"});
+    a_.field("b", b, "constant of the exponential term", {.required = true, .min = "-1e5 N", .max = "1e5 N"});
     a_.field("c", c, "exponent per unit contraction", {.required = true});
-    a_.field("d", d, "coefficient of p*h", {.required = true});
-    a_.field("e", e, "coefficient of p", {.required = true});
-    a_.field("f", f, "constant force", {.required = true});
+    a_.field("d", d, "coefficient of p*h", {.required = true, .min = "-1 m^2", .max = "1 m^2"});
+    a_.field("e", e, "coefficient of p", {.required = true, .min = "-1 m^2", .max = "1 m^2"});
+    a_.field("f", f, "constant force", {.required = true, .min = "-1e5 N", .max = "1e5 N"});
     a_.field("min_contraction", min_contraction,
              "below this contraction (the data's smallest) the form is held at its value there: the exponential grows without bound when stretched",
              {.min = "-0.2", .max = "0.5"});
@@ -84,8 +84,8 @@ struct BucklingConfig {
   template <class A>
   void visit(A& a) {
     a.field("enabled", enabled, "model compression (true) or a slack muscle with zero force (false)");
-    a.field("stiffness", stiffness, "push per unit contraction beyond the free length, before buckling", {.min = "0 N"});
-    a.field("collapse_force", collapse_force, "push at which the tube buckles", {.min = "0 N"});
+    a.field("stiffness", stiffness, "push per unit contraction beyond the free length, before buckling", {.min = "0 N", .max = "1e8 N"});
+    a.field("collapse_force", collapse_force, "push at which the tube buckles", {.min = "0 N", .max = "1e5 N"});
     a.field("residual", residual, "fraction of collapse_force that remains once buckled", {.min = "0", .max = "1"});
   }
 };
@@ -103,16 +103,16 @@ struct MuscleTypeConfig {
   std::string note;
   template <class A>
   void visit(A& a_) {
-    a_.field("r0", r0, "radius at rest (eq. 40)", {.required = true, .min = "0 m"});
+    a_.field("r0", r0, "radius at rest (eq. 40)", {.required = true, .min = "0 m", .max = "0.5 m"});
     a_.field("alpha0", alpha0, "braid angle at rest (eq. 39); gives the volume and the default a, b", {.required = true, .min = "1 deg", .max = "89 deg"});
     a_.field("a", a, "eq. 40 coefficient a (fitted); default 3/tan^2(alpha0)", {.min = "0"});
     a_.field("b", b, "eq. 40 coefficient b (fitted); default 1/sin^2(alpha0)", {.min = "0"});
     a_.field("sarosi", sarosi, "coefficients of the fitted exponential force model");
     a_.field("max_contraction", max_contraction, "largest contraction (seed 20 %, Festo 25 %)", {.min = "0", .max = "0.5"});
     a_.field("max_stretch", max_stretch, "largest stretch beyond the rest length (seed 3 %, Festo 5 %)", {.min = "0", .max = "0.2"});
-    a_.field("stretch_stiffness", stretch_stiffness, "end-stop force per unit strain beyond max_stretch", {.min = "0 N"});
+    a_.field("stretch_stiffness", stretch_stiffness, "end-stop force per unit strain beyond max_stretch", {.min = "0 N", .max = "1e9 N"});
     a_.field("buckling", buckling, "behaviour when pushed shorter than the free length");
-    a_.field("fitting_volume", fitting_volume, "dead volume of the end fittings", {.min = "0 m^3"});
+    a_.field("fitting_volume", fitting_volume, "dead volume of the end fittings", {.min = "0 m^3", .max = "1 L"});
     a_.field("note", note, "where the numbers come from");
   }
 };
@@ -126,8 +126,8 @@ struct MuscleSpanConfig {
   template <class A>
   void visit(A& a) {
     a.field("joint", joint, "joint of the same leg the muscle also crosses", {.required = true});
-    a.field("moment_arm", moment_arm, "moment arm r at that joint (eq. 44)", {.required = true, .min = "0 m"});
-    a.field("reference_angle", reference_angle, "angle of that joint where the lever is perpendicular to the muscle", {.required = true});
+    a.field("moment_arm", moment_arm, "moment arm r at that joint (eq. 44)", {.required = true, .min = "0 m", .max = "0.5 m"});
+    a.field("reference_angle", reference_angle, "angle of that joint where the lever is perpendicular to the muscle", {.required = true, .min = "-360 deg", .max = "360 deg"});
     a.field("shortens_with", shortens_with, "the muscle shortens as that joint's angle grows (positive) or falls (negative)");
   }
 };
@@ -140,7 +140,7 @@ struct MuscleConfig {
   template <class A>
   void visit(A& a) {
     a.field("type", type, "a key of pneumatics.muscle_types", {.required = true});
-    a.field("nominal_length", nominal_length, "rest length l0 (unloaded, unpressurised)", {.required = true, .min = "1 mm"});
+    a.field("nominal_length", nominal_length, "rest length l0 (unloaded, unpressurised)", {.required = true, .min = "1 mm", .max = "5 m"});
     a.field("contraction_at_reference", contraction_at_reference, "contraction when the joints are at their reference angles", {.min = "-0.2", .max = "0.5"});
     a.field("also_spans", also_spans, "further joints this muscle crosses (a two-joint muscle)");
   }
@@ -153,7 +153,7 @@ struct PressureLineConfig {
   template <class A>
   void visit(A& a) {
     a.field("muscles", muscles, "the muscles on this line (one pressure for all)", {.required = true});
-    a.field("tube_volume", tube_volume, "volume of the tube from the valves to the muscles", {.min = "0 m^3"});
+    a.field("tube_volume", tube_volume, "volume of the tube from the valves to the muscles", {.min = "0 m^3", .max = "1 L"});
   }
 };
 
@@ -166,13 +166,13 @@ struct JointActuationConfig {
   std::optional<Pressure> reflex_pressure_gauge;
   template <class A>
   void visit(A& a) {
-    a.field("moment_arm", moment_arm, "moment arm r of eq. 44", {.required = true, .min = "0 m"});
-    a.field("reference_angle", reference_angle, "joint angle (engine convention, right leg) where the lever is perpendicular to the muscles", {.required = true});
+    a.field("moment_arm", moment_arm, "moment arm r of eq. 44", {.required = true, .min = "0 m", .max = "0.5 m"});
+    a.field("reference_angle", reference_angle, "joint angle (engine convention, right leg) where the lever is perpendicular to the muscles", {.required = true, .min = "-360 deg", .max = "360 deg"});
     a.field("flexion", flexion, "the flexor turns the joint towards positive or negative angles (right leg)");
     a.field("efficiency", efficiency, "fraction of the predicted torque that reaches the joint (seed: 100 %)", {.min = "0", .max = "1"});
     a.field("flexor", flexor, "the flexor pressure line", {.required = true});
     a.field("extensor", extensor, "the extensor pressure line", {.required = true});
-    a.field("reflex_pressure_gauge", reflex_pressure_gauge, "tensioning-reflex minimum pressure (gauge); default: computed offline", {.min = "0 Pa"});
+    a.field("reflex_pressure_gauge", reflex_pressure_gauge, "tensioning-reflex minimum pressure (gauge); default: computed offline", {.min = "0 Pa", .max = "150 psi"});
   }
 };
 
@@ -185,8 +185,8 @@ struct ValveConfig {
   template <class A>
   void visit(A& a) {
     a.field("flow_model", flow_model, "mass flow law: seed (eqs. 41-43) | iso6358");
-    a.field("area_flow_coefficient", area_flow_coefficient, "A_p*C_q of eq. 41 (seed: 1.8e-5 ft^2)", {.min = "0 m^2"});
-    a.field("sonic_conductance", sonic_conductance, "ISO 6358 sonic conductance C", {.min = "0 m^4*s/kg"});
+    a.field("area_flow_coefficient", area_flow_coefficient, "A_p*C_q of eq. 41 (seed: 1.8e-5 ft^2)", {.min = "0 m^2", .max = "1e-3 m^2"});
+    a.field("sonic_conductance", sonic_conductance, "ISO 6358 sonic conductance C", {.min = "0 m^4*s/kg", .max = "1e-5 m^4*s/kg"});
     a.field("critical_ratio", critical_ratio, "ISO 6358 critical pressure ratio b", {.min = "0", .max = "0.99"});
     a.field("open_delay", open_delay, "time from command to open (seed: 2 ms)", {.min = "0 s", .max = "1 s"});
     a.field("close_delay", close_delay, "time from command to closed (seed: 5 ms)", {.min = "0 s", .max = "1 s"});
@@ -201,9 +201,9 @@ struct SupplyConfig {
   template <class A>
   void visit(A& a) {
     a.field("kind", kind, "ideal (constant pressure) | finite (a regulator and a line of finite flow capacity)");
-    a.field("regulator_pressure_gauge", regulator_pressure_gauge, "regulator set pressure, gauge (seed: 90 psi)", {.min = "0 Pa"});
-    a.field("regulator_conductance", regulator_conductance, "ISO 6358 sonic conductance of regulator and supply hose", {.min = "0 m^4*s/kg"});
-    a.field("line_volume", line_volume, "volume of the manifold the inlet valves draw from", {.min = "1e-9 m^3"});
+    a.field("regulator_pressure_gauge", regulator_pressure_gauge, "regulator set pressure, gauge (seed: 90 psi)", {.min = "0 Pa", .max = "150 psi"});
+    a.field("regulator_conductance", regulator_conductance, "ISO 6358 sonic conductance of regulator and supply hose", {.min = "0 m^4*s/kg", .max = "1e-5 m^4*s/kg"});
+    a.field("line_volume", line_volume, "volume of the manifold the inlet valves draw from", {.min = "1e-9 m^3", .max = "100 L"});
   }
 };
 
@@ -227,7 +227,7 @@ struct PneumaticsConfig {
     a.field("polytropic_exponent", polytropic_exponent, "chamber polytropic exponent n (1 isothermal .. 1.4 adiabatic)", {.min = "1", .max = "1.4"});
     a.field("temperature", temperature, "supply air temperature", {.min = "200 K", .max = "400 K"});
     a.field("atmosphere_absolute", atmosphere_absolute, "ambient pressure, absolute", {.min = "50 kPa", .max = "120 kPa"});
-    a.field("reflex_tension", reflex_tension, "tension the offline tensioning-reflex pressure keeps in every muscle over the ROM", {.min = "0 N"});
+    a.field("reflex_tension", reflex_tension, "tension the offline tensioning-reflex pressure keeps in every muscle over the ROM", {.min = "0 N", .max = "1000 N"});
   }
 };
 
@@ -239,9 +239,9 @@ struct JointGains {
   PerTorque k_torque{0.5};
   template <class A>
   void visit(A& a) {
-    a.field("kp", kp, "duty per radian of angle error (P and PD), e.g. 4 rad^-1", {.min = "0 rad^-1"});
-    a.field("kd", kd, "duty per rad/s of angular velocity (PD)", {.min = "0 s/rad"});
-    a.field("k_torque", k_torque, "duty per N*m of torque error (torque control), e.g. 0.5 N^-1*m^-1", {.min = "0 N^-1*m^-1"});
+    a.field("kp", kp, "duty per radian of angle error (P and PD), e.g. 4 rad^-1", {.min = "0 rad^-1", .max = "1000 rad^-1"});
+    a.field("kd", kd, "duty per rad/s of angular velocity (PD)", {.min = "0 s/rad", .max = "1000 s/rad"});
+    a.field("k_torque", k_torque, "duty per N*m of torque error (torque control), e.g. 0.5 N^-1*m^-1", {.min = "0 N^-1*m^-1", .max = "1000 N^-1*m^-1"});
   }
 };
 
@@ -299,12 +299,12 @@ struct ActuatorRigConfig {
   template <class A>
   void visit(A& a) {
     a.field("muscle_type", muscle_type, "muscle type of the robot file under test");
-    a.field("nominal_length", nominal_length, "rest length of the muscle on the rig", {.min = "1 mm"});
-    a.field("load", load, "hanging mass (seed: 10 lb)", {.min = "0 kg"});
+    a.field("nominal_length", nominal_length, "rest length of the muscle on the rig", {.min = "1 mm", .max = "5 m"});
+    a.field("load", load, "hanging mass (seed: 10 lb)", {.min = "0 kg", .max = "1000 kg"});
     a.field("supply_pressures_gauge", supply_pressures_gauge, "regulator pressures to run, gauge", {.min = "0 Pa", .max = "1 MPa"});
-    a.field("damping", damping, "viscous damping of the muscle and rig", {.min = "0 kg/s"});
+    a.field("damping", damping, "viscous damping of the muscle and rig", {.min = "0 kg/s", .max = "1e6 kg/s"});
     a.field("duration", duration, "time after the inlet opens", {.min = "1 ms", .max = "60 s"});
-    a.field("sample", sample, "signal sample interval", {.min = "10 us"});
+    a.field("sample", sample, "signal sample interval", {.min = "10 us", .max = "1 s"});
   }
 };
 
@@ -315,7 +315,7 @@ struct ForceMapTaskConfig {
   template <class A>
   void visit(A& a) {
     a.field("data", data, "force map CSV (pressure_kPa gauge, length_mm, force_N), relative to the scenario file");
-    a.field("nominal_length", nominal_length, "rest length of the measured muscle (DMSP-20-300: 300 mm)", {.min = "1 mm"});
+    a.field("nominal_length", nominal_length, "rest length of the measured muscle (DMSP-20-300: 300 mm)", {.min = "1 mm", .max = "5 m"});
     a.field("muscle_type", muscle_type, "muscle type of the robot file whose parameters are drawn");
   }
 };
@@ -331,13 +331,13 @@ struct JointStepConfig {
   template <class A>
   void visit(A& a) {
     a.field("joint", joint, "joint to step (RF.cf)");
-    a.field("from", from, "desired angle before the step (engine convention)");
-    a.field("to", to, "desired angle after the step");
-    a.field("step_time", step_time, "when the step happens", {.min = "0 s"});
+    a.field("from", from, "desired angle before the step (engine convention)", {.min = "-360 deg", .max = "360 deg"});
+    a.field("to", to, "desired angle after the step", {.min = "-360 deg", .max = "360 deg"});
+    a.field("step_time", step_time, "when the step happens", {.min = "0 s", .max = "100000 s"});
     a.field("duration", duration, "length of each run", {.min = "10 ms", .max = "60 s"});
-    a.field("inertia", inertia, "inertia about the joint axis of everything distal", {.min = "1e-9 kg*m^2"});
-    a.field("damping", damping, "viscous joint damping", {.min = "0 kg*m^2/s/rad"});
-    a.field("load", load, "constant external torque on the joint", {});
+    a.field("inertia", inertia, "inertia about the joint axis of everything distal", {.min = "1e-9 kg*m^2", .max = "100 kg*m^2"});
+    a.field("damping", damping, "viscous joint damping", {.min = "0 kg*m^2/s/rad", .max = "1000 kg*m^2/s/rad"});
+    a.field("load", load, "constant external torque on the joint", {.min = "-1000 N*m", .max = "1000 N*m"});
     a.field("control_rate", control_rate, "rate of the joint controller", {.min = "1 Hz", .max = "10 kHz"});
   }
 };

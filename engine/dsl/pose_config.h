@@ -23,7 +23,7 @@ struct PoseConfig {
     a.field("schema_version", schema_version, "pose file format version", {.min = "1", .max = "1"});
     a.field("name", name, "pose name");
     a.field("description", description, "free text");
-    a.field("body_height", body_height, "body origin above the ground; default: the robot's lowest point rests on the ground");
+    a.field("body_height", body_height, "body origin above the ground; default: the robot's lowest point rests on the ground", {.min = "0 m", .max = "10 m"});
     a.field("legs", legs, "leg (RF, RM, RR, LF, LM, LR) or leg type (front, middle, rear) -> joint -> angle");
   }
 };

@@ -35,12 +35,12 @@ struct CameraConfig {
   std::optional<Length> view_height;  // orthographic: height of the visible area
   template <class A>
   void visit(A& a) {
-    a.field("eye", eye, "camera position", {.required = true});
-    a.field("target", target, "point the camera looks at", {.required = true});
+    a.field("eye", eye, "camera position", {.required = true, .min = "-100 m", .max = "100 m"});
+    a.field("target", target, "point the camera looks at", {.required = true, .min = "-100 m", .max = "100 m"});
     a.field("up", up, "direction that is up in the image");
     a.field("projection", projection, "perspective | orthographic");
     a.field("fov", fov, "vertical field of view (perspective)", {.min = "1 deg", .max = "170 deg"});
-    a.field("view_height", view_height, "height of the visible area (orthographic); default: fits the robot", {.min = "1 mm"});
+    a.field("view_height", view_height, "height of the visible area (orthographic); default: fits the robot", {.min = "1 mm", .max = "100 m"});
   }
 };
 
@@ -57,7 +57,7 @@ struct OverlayConfig {
     a.field("support_polygon", support_polygon, "draw the convex hull of the feet on the ground");
     a.field("time_label", time_label, "write the time into the image");
     a.field("contact_height", contact_height,
-            "a foot this close to the ground counts as in contact (when the run records no leg.<LEG>.contact)", {.min = "0 m"});
+            "a foot this close to the ground counts as in contact (when the run records no leg.<LEG>.contact)", {.min = "0 m", .max = "1 m"});
   }
 };
 
@@ -69,9 +69,9 @@ struct GroundConfig {
   template <class A>
   void visit(A& a) {
     a.field("show", show, "draw the ground plane");
-    a.field("grid", grid, "spacing of the grid lines", {.min = "1 mm"});
+    a.field("grid", grid, "spacing of the grid lines", {.min = "1 mm", .max = "10 m"});
     a.field("major_every", major_every, "every n-th grid line is drawn darker (12: one foot)", {.min = "1", .max = "1000"});
-    a.field("extent", extent, "half-width of the ground square around the robot (at least 1.5 robot diagonals)", {.min = "1 cm"});
+    a.field("extent", extent, "half-width of the ground square around the robot (at least 1.5 robot diagonals)", {.min = "1 cm", .max = "1000 m"});
   }
 };
 
@@ -90,8 +90,8 @@ struct RenderConfig {
   int video_fps = 20;
   template <class A>
   void visit(A& a) {
-    a.field("at", at, "times of single snapshots, e.g. [0.6 s, 1.2 s]", {.min = "0 s"});
-    a.field("every", every, "an image sequence: one frame per this interval", {.min = "1 ms"});
+    a.field("at", at, "times of single snapshots, e.g. [0.6 s, 1.2 s]", {.min = "0 s", .max = "100000 s"});
+    a.field("every", every, "an image sequence: one frame per this interval", {.min = "1 ms", .max = "10000 s"});
     a.field("views", views, "cameras: iso | side | top | front, or a name from cameras");
     a.field("cameras", cameras, "free cameras by name");
     a.field("width", width, "image width in pixels", {.min = "16", .max = "8192"});

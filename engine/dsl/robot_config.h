@@ -49,7 +49,7 @@ struct RotationConfig {
   void visit(A& a) {
     a.field("axis", axis, "rotation axis of the current frame: x | y | z", {.required = true});
     a.field("joint", joint, "joint name for a moving rotation (gamma, beta, alpha); omit for a fixed one");
-    a.field("angle", angle, "angle of a fixed rotation");
+    a.field("angle", angle, "angle of a fixed rotation", {.min = "-360 deg", .max = "360 deg"});
   }
 };
 
@@ -57,12 +57,12 @@ struct InertiaConfig {
   InertiaQ xx, yy, zz, xy, xz, yz;
   template <class A>
   void visit(A& a) {
-    a.field("xx", xx, "moment of inertia about the segment's x axis, at its centre of mass", {.required = true});
-    a.field("yy", yy, "moment of inertia about y", {.required = true});
-    a.field("zz", zz, "moment of inertia about z", {.required = true});
-    a.field("xy", xy, "product of inertia xy");
-    a.field("xz", xz, "product of inertia xz");
-    a.field("yz", yz, "product of inertia yz");
+    a.field("xx", xx, "moment of inertia about the segment's x axis, at its centre of mass", {.required = true, .min = "0 kg*m^2", .max = "100 kg*m^2"});
+    a.field("yy", yy, "moment of inertia about y", {.required = true, .min = "0 kg*m^2", .max = "100 kg*m^2"});
+    a.field("zz", zz, "moment of inertia about z", {.required = true, .min = "0 kg*m^2", .max = "100 kg*m^2"});
+    a.field("xy", xy, "product of inertia xy", {.min = "-100 kg*m^2", .max = "100 kg*m^2"});
+    a.field("xz", xz, "product of inertia xz", {.min = "-100 kg*m^2", .max = "100 kg*m^2"});
+    a.field("yz", yz, "product of inertia yz", {.min = "-100 kg*m^2", .max = "100 kg*m^2"});
   }
 };
 
@@ -74,10 +74,10 @@ struct SegmentConfig {
   std::string note;
   template <class A>
   void visit(A& a) {
-    a.field("mass", mass, "segment mass (lb is pound-mass)", {.required = true, .min = "0 kg"});
+    a.field("mass", mass, "segment mass (lb is pound-mass)", {.required = true, .min = "0 kg", .max = "1000 kg"});
     a.field("inertia", inertia, "inertia tensor in the segment's frame, at its centre of mass");
     a.field("joint", joint, "the joint this segment turns with (gamma, beta, alpha, cf, ft): its rigid body in the dynamics");
-    a.field("com", com, "centre of mass in the segment's frame (origin at that joint, axes as meshes/README.md); default: the middle of the segment");
+    a.field("com", com, "centre of mass in the segment's frame (origin at that joint, axes as meshes/README.md); default: the middle of the segment", {.min = "-5 m", .max = "5 m"});
     a.field("note", note, "where the numbers come from");
   }
 };
@@ -95,18 +95,18 @@ struct LegTypeConfig {
   std::map<std::string, SegmentConfig> segments;
   template <class A>
   void visit(A& a) {
-    a.field("attachment", attachment, "BC joint position in the body frame for the right-side leg; the left is mirrored", {.required = true});
+    a.field("attachment", attachment, "BC joint position in the body frame for the right-side leg; the left is mirrored", {.required = true, .min = "-5 m", .max = "5 m"});
     a.field("coxa_I_rotations", coxa_I_rotations, "rotations before coxa I (C01), proximal first", {.required = true});
-    a.field("coxa_I", coxa_I, "coxa I vector l1 (right side)", {.required = true});
+    a.field("coxa_I", coxa_I, "coxa I vector l1 (right side)", {.required = true, .min = "-5 m", .max = "5 m"});
     a.field("coxa_inclination", coxa_inclination,
             "angle of coxa I behind the lateral axis in the top view; when set, l1 keeps its length and takes this direction",
             {.min = "-180 deg", .max = "180 deg"});
     a.field("gamma_zero", gamma_zero, "what gamma = 0 means: lateral_axis (coxa I along the lateral axis, the seed's chapter 8 tables) | coxa (the designed coxa direction)");
     a.field("coxa_II_rotations", coxa_II_rotations, "rotations between coxa I and coxa II (C12)");
-    a.field("coxa_II", coxa_II, "coxa II vector l2 (right side)", {.required = true});
-    a.field("femur", femur, "femur length |l3|", {.required = true, .min = "0 m"});
-    a.field("tibia", tibia, "tibia length |l4|", {.required = true, .min = "0 m"});
-    a.field("table_lengths", table_lengths, "segment lengths L1..L4 as the seed's tables give them; the compile step checks the vectors agree");
+    a.field("coxa_II", coxa_II, "coxa II vector l2 (right side)", {.required = true, .min = "-5 m", .max = "5 m"});
+    a.field("femur", femur, "femur length |l3|", {.required = true, .min = "0 m", .max = "5 m"});
+    a.field("tibia", tibia, "tibia length |l4|", {.required = true, .min = "0 m", .max = "5 m"});
+    a.field("table_lengths", table_lengths, "segment lengths L1..L4 as the seed's tables give them; the compile step checks the vectors agree", {.min = "0 m", .max = "5 m"});
     a.field("segments", segments, "mass properties per segment (seed table 8)");
   }
 };
@@ -121,10 +121,10 @@ struct BodyConfig {
   Length width{10 * 0.0254}, height{3 * 0.0254};
   template <class A>
   void visit(A& a) {
-    a.field("length", length, "body length", {.min = "0 m"});
-    a.field("total_mass", total_mass, "mass of the whole robot", {.min = "0 kg"});
-    a.field("width", width, "body width (dynamics: the body is a box of length x width x height)", {.min = "1 mm"});
-    a.field("height", height, "body thickness; the seed's \"body height\" of the bounce figure", {.min = "1 mm"});
+    a.field("length", length, "body length", {.min = "0 m", .max = "10 m"});
+    a.field("total_mass", total_mass, "mass of the whole robot", {.min = "0 kg", .max = "10000 kg"});
+    a.field("width", width, "body width (dynamics: the body is a box of length x width x height)", {.min = "1 mm", .max = "10 m"});
+    a.field("height", height, "body thickness; the seed's \"body height\" of the bounce figure", {.min = "1 mm", .max = "10 m"});
   }
 };
 

@@ -54,9 +54,9 @@ struct StanceSliceConfig {
   Length tolerance = inches(0.25);
   template <class A>
   void visit(A& a) {
-    a.field("z", z, "height of the slice in the BC-joint frame", {.required = true});
-    a.field("y", y, "also restrict to this lateral position (a foot-path plane)");
-    a.field("tolerance", tolerance, "half-thickness of the slice", {.min = "0 m"});
+    a.field("z", z, "height of the slice in the BC-joint frame", {.required = true, .min = "-1 m", .max = "1 m"});
+    a.field("y", y, "also restrict to this lateral position (a foot-path plane)", {.min = "-1 m", .max = "1 m"});
+    a.field("tolerance", tolerance, "half-thickness of the slice", {.min = "0 m", .max = "1 m"});
   }
 };
 
