@@ -87,10 +87,13 @@ TriangleMesh generate_body(const model::Model& m, const GeneratedSizes& z) {
   for (const auto& leg : m.legs) rows.push_back(leg.attachment.x());
   std::sort(rows.begin(), rows.end());
   rows.erase(std::unique(rows.begin(), rows.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }), rows.end());
+  // Cross members reach into the rails and are a little thinner than them, so no face of one
+  // lies on a face of another: the frame is a set of closed solids that overlap (a mesh whose
+  // pieces touch face to face is not a 2-manifold, and its coplanar faces render striped).
   for (double x : rows) {
     Eigen::Affine3d t = Eigen::Affine3d::Identity();
     t.translation() = Eigen::Vector3d(x, 0, 0);
-    out.append(box(Eigen::Vector3d(r, y_rail - r, r)), t);
+    out.append(box(Eigen::Vector3d(0.9 * r, y_rail, 0.9 * r)), t);
   }
   // A block from the rail out to each BC joint, below the joint so the gamma yoke sits on it.
   for (const auto& leg : m.legs) {

@@ -1,6 +1,8 @@
 #include "mesh/triangle_mesh.h"
 
 #include <cmath>
+#include <map>
+#include <utility>
 #include <numbers>
 
 namespace blaberus::mesh {
@@ -50,6 +52,44 @@ double TriangleMesh::volume() const {
   for (const auto& t : triangles)
     v += vertices[t[0]].cast<double>().dot(vertices[t[1]].cast<double>().cross(vertices[t[2]].cast<double>())) / 6.0;
   return v;
+}
+
+std::string manifold_problems(const TriangleMesh& m) {
+  // Weld by exact position: the generator computes shared vertices with the same expression.
+  std::map<std::array<float, 3>, std::uint32_t> ids;
+  std::vector<std::uint32_t> id(m.vertices.size());
+  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+    const auto& v = m.vertices[i];
+    id[i] = ids.emplace(std::array<float, 3>{v.x(), v.y(), v.z()}, static_cast<std::uint32_t>(ids.size())).first->second;
+  }
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;  // how often each directed edge occurs
+  std::size_t degenerate = 0;
+  for (const auto& t : m.triangles) {
+    const std::uint32_t a = id[t[0]], b = id[t[1]], c = id[t[2]];
+    if (a == b || b == c || c == a) {
+      ++degenerate;
+      continue;
+    }
+    for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) ++directed[{p, q}];
+  }
+  std::size_t holes = 0, crowded = 0, conflicts = 0;
+  for (const auto& [e, n] : directed) {
+    if (e.first > e.second && directed.contains({e.second, e.first})) continue;  // counted from the other side
+    const auto back = directed.find({e.second, e.first});
+    const int reverse = back == directed.end() ? 0 : back->second;
+    if (n + reverse == 1) ++holes;
+    else if (n + reverse > 2) ++crowded;
+    else if (n == 2 || reverse == 2) ++conflicts;
+  }
+  std::string out;
+  auto say = [&](std::size_t k, const char* what) {
+    if (k) out += (out.empty() ? "" : ", ") + std::to_string(k) + " " + what;
+  };
+  say(holes, "edges on one triangle only (holes)");
+  say(crowded, "edges on more than two triangles (faces touching)");
+  say(conflicts, "edges run the same way by both triangles (winding conflicts)");
+  say(degenerate, "degenerate triangles");
+  return out;
 }
 
 TriangleMesh box(const Eigen::Vector3d& h) {
@@ -112,23 +152,33 @@ TriangleMesh cylinder(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double
 }
 
 TriangleMesh sphere(double radius, int rings, int sectors) {
+  // One vertex per pole and `sectors` per ring: the seam and the poles are shared, so the
+  // sphere is closed (a ring's last vertex at 2 pi would differ from its first in the last bits).
   TriangleMesh m;
-  for (int r = 0; r <= rings; ++r) {
+  auto add = [&](const Eigen::Vector3d& n) {
+    m.vertices.push_back((radius * n).cast<float>());
+    m.normals.push_back(n.cast<float>());
+  };
+  add(Eigen::Vector3d::UnitZ());
+  for (int r = 1; r < rings; ++r) {
     const double phi = std::numbers::pi * r / rings;
-    for (int s = 0; s <= sectors; ++s) {
+    for (int s = 0; s < sectors; ++s) {
       const double th = 2.0 * std::numbers::pi * s / sectors;
-      const Eigen::Vector3d n(std::sin(phi) * std::cos(th), std::sin(phi) * std::sin(th), std::cos(phi));
-      m.vertices.push_back((radius * n).cast<float>());
-      m.normals.push_back(n.cast<float>());
+      add(Eigen::Vector3d(std::sin(phi) * std::cos(th), std::sin(phi) * std::sin(th), std::cos(phi)));
     }
   }
-  const auto row = static_cast<std::uint32_t>(sectors + 1);
-  for (int r = 0; r < rings; ++r)
-    for (int s = 0; s < sectors; ++s) {
-      const std::uint32_t a = static_cast<std::uint32_t>(r) * row + static_cast<std::uint32_t>(s), b = a + row;
-      if (r != 0) m.triangles.push_back({a, b, a + 1});
-      if (r != rings - 1) m.triangles.push_back({a + 1, b, b + 1});
+  add(-Eigen::Vector3d::UnitZ());
+  const auto n = static_cast<std::uint32_t>(sectors);
+  const auto bottom = static_cast<std::uint32_t>(m.vertices.size() - 1);
+  auto at = [n](int ring, std::uint32_t s) { return 1 + static_cast<std::uint32_t>(ring - 1) * n + s % n; };
+  for (std::uint32_t s = 0; s < n; ++s) {
+    m.triangles.push_back({0, at(1, s), at(1, s + 1)});
+    for (int r = 1; r + 1 < rings; ++r) {
+      m.triangles.push_back({at(r, s), at(r + 1, s), at(r + 1, s + 1)});
+      m.triangles.push_back({at(r, s), at(r + 1, s + 1), at(r, s + 1)});
     }
+    m.triangles.push_back({at(rings - 1, s), bottom, at(rings - 1, s + 1)});
+  }
   return m;
 }
 

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace blaberus::mesh {
@@ -24,6 +25,12 @@ struct TriangleMesh {
   // Signed volume by the divergence theorem; positive for a closed mesh with outward normals.
   double volume() const;
 };
+
+// Why the mesh is not a closed, consistently wound 2-manifold (empty if it is): with vertices at
+// the same position taken as one, every edge must belong to exactly two triangles that run it in
+// opposite directions. Counts edges used once (a hole), more than twice (faces that touch) and
+// twice the same way (a winding conflict).
+std::string manifold_problems(const TriangleMesh& m);
 
 // Primitives the generator builds segments from (outward normals, closed).
 TriangleMesh box(const Eigen::Vector3d& half_extents);

@@ -54,6 +54,36 @@ TEST(MeshGenerate, SegmentsSpanTheRobotFileLengths) {
   EXPECT_NEAR(body.max().y(), 5 * kIn + 0.375 * kIn, 1e-6);
 }
 
+TEST(MeshGenerate, EveryGeneratedMeshIsAClosedConsistentlyWound2Manifold) {
+  // Before the body's cross members reached into its rails, its pieces touched face to face.
+  mesh::TriangleMesh touching = mesh::box(Eigen::Vector3d(1, 1, 1));
+  Eigen::Affine3d t = Eigen::Affine3d::Identity();
+  t.translation() = Eigen::Vector3d(2, 0, 0);
+  touching.append(mesh::box(Eigen::Vector3d(1, 1, 1)), t);
+  EXPECT_NE(mesh::manifold_problems(touching), "") << "the check must see faces that touch";
+  mesh::TriangleMesh open = mesh::box(Eigen::Vector3d(1, 1, 1));
+  open.triangles.pop_back();
+  EXPECT_NE(mesh::manifold_problems(open).find("holes"), std::string::npos);
+  for (const char* robot : {"scenarios/robots/robot5.yaml", "scenarios/robots/robot3.yaml"}) {
+    dsl::SourceMap sources;
+    const auto m = model::compile_model(dsl::load_robot(test::source_dir() / robot, {}, &sources), "", &sources);
+    EXPECT_EQ(mesh::manifold_problems(mesh::generate_body(m)), "") << robot << " body";
+    for (const auto* leg : mesh::leg_types(m))
+      for (auto seg : kinematics::kSegments) {
+        const auto g = mesh::generate_segment(*leg, seg);
+        if (g.empty()) continue;
+        EXPECT_EQ(mesh::manifold_problems(g), "") << robot << " " << leg->type << "." << kinematics::segment_name(seg);
+        EXPECT_GT(g.volume(), 0.0) << "outward: " << robot << " " << leg->type << "." << kinematics::segment_name(seg);
+      }
+  }
+  // And the committed files, as a reader gets them.
+  for (const auto& f : std::filesystem::directory_iterator(test::source_dir() / "meshes/robot5"))
+    if (f.path().extension() == ".stl") {
+      const auto back = mesh::load_mesh(f.path(), 0.001, f.path().filename().string());
+      if (!back.empty()) EXPECT_EQ(mesh::manifold_problems(back), "") << f.path();
+    }
+}
+
 TEST(MeshIo, StlAndGltfRoundTripThroughAssimp) {
   const auto m = test::robot5();
   const auto original = mesh::generate_segment(m.leg("RM"), Segment::Tibia);
