@@ -115,7 +115,8 @@ void apply_override(Node& root, const Override& o) {
     if (cur->kind == Node::Kind::Null) cur->kind = Node::Kind::Map;
     if (!cur->is_map()) fail(loc, o.path, "cannot set '" + key + "' inside a single value");
     if (last) {
-      if (Node* existing = cur->find(key); existing && existing->is_map() && value.is_map()) merge_into(*existing, value);
+      if (value.kind == Node::Kind::Null) cur->erase(key);  // --set key=null: as if never set
+      else if (Node* existing = cur->find(key); existing && existing->is_map() && value.is_map()) merge_into(*existing, value);
       else cur->set(key, value, loc);
     } else {
       if (!cur->find(key)) {

@@ -184,6 +184,11 @@ void merge_into(Node& base, const Node& overlay) {
   if (base.is_map() && overlay.is_map()) {
     for (std::size_t i = 0; i < overlay.fields.size(); ++i) {
       const auto& [k, v] = overlay.fields[i];
+      // `key: null` over a base removes the key: the value is as if the base never set it.
+      if (v.kind == Node::Kind::Null) {
+        base.erase(k);
+        continue;
+      }
       if (Node* b = base.find(k)) {
         merge_into(*b, v);
       } else {

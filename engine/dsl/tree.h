@@ -47,7 +47,8 @@ struct NodeField {
 Node parse_yaml(const std::string& text, const std::string& file);
 Node parse_yaml_file(const std::filesystem::path& path);
 
-// Deep merge: maps merge key by key, anything else in `overlay` replaces `base`.
+// Deep merge: maps merge key by key, anything else in `overlay` replaces `base`; a key whose
+// overlay value is null is removed (how an extending file drops an entry of its base).
 void merge_into(Node& base, const Node& overlay);
 
 // The tree as JSON (scalars that read as numbers or booleans become JSON numbers/booleans).

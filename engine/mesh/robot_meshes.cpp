@@ -1,5 +1,10 @@
 #include "mesh/robot_meshes.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+
 #include "common/errors.h"
 #include "mesh/generate.h"
 #include "mesh/mesh_io.h"
@@ -78,6 +83,29 @@ Eigen::Affine3d offset_transform(const dsl::MeshOffsetConfig& o) {
   return t;
 }
 
+namespace {
+
+// "" when the mesh reaches its segment's far joint, else how far off it is. A mesh of a segment
+// (drawn in the segment frame, which starts at the proximal joint) must have material near the
+// distal joint, where the next segment hangs: a mesh made for another coxa, femur or tibia does not.
+std::string misfit(const SegmentMesh& sm, const model::LegModel& leg, Segment s) {
+  Eigen::Vector3d end;
+  switch (s) {
+    case Segment::CoxaI: end = leg.l1; break;
+    case Segment::CoxaII: end = leg.l2; break;
+    case Segment::Femur: end = leg.l3; break;
+    case Segment::Tibia: end = leg.l4; break;
+    default: return {};  // the gamma link and the foot end where they start
+  }
+  const double nearest = distance_to(*sm.mesh, sm.offset.inverse() * end);  // the offset is rigid
+  const double tolerance = std::max(0.5 * 0.0254, 0.2 * end.norm());
+  if (nearest <= tolerance) return {};
+  return fmt::format("the segment's far joint ({:.2f}, {:.2f}, {:.2f}) in is {:.2f} in from the mesh (at most {:.2f} in)",
+                     end.x() / 0.0254, end.y() / 0.0254, end.z() / 0.0254, nearest / 0.0254, tolerance / 0.0254);
+}
+
+}  // namespace
+
 RobotMeshes generated_meshes(const model::Model& m) {
   RobotMeshes out;
   out.body = generated(generate_body(m), std::nullopt);
@@ -116,6 +144,11 @@ RobotMeshes load_robot_meshes(const dsl::RobotConfig& cfg, const model::Model& m
         continue;
       }
       out.legs[type][s] = load_entry(entry, sources, key, "segment " + type + "." + name);
+      if (auto problem = misfit(out.legs[type][s], *leg, s); !problem.empty())
+        diags.push_back({where(sources, key + ".file"), key,
+                         "the mesh " + out.legs[type][s].file.filename().string() + " does not fit this robot's " + name + ": " + problem,
+                         "a mesh made for another geometry: give this robot its own (blaberus meshes generate --robot ROBOT -o DIR), or write `" +
+                             name + ": null` to draw the generated one"});
     }
   }
   if (!diags.empty()) throw InputError(std::move(diags));

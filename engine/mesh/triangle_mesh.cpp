@@ -1,6 +1,7 @@
 #include "mesh/triangle_mesh.h"
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <utility>
 #include <numbers>
@@ -52,6 +53,44 @@ double TriangleMesh::volume() const {
   for (const auto& t : triangles)
     v += vertices[t[0]].cast<double>().dot(vertices[t[1]].cast<double>().cross(vertices[t[2]].cast<double>())) / 6.0;
   return v;
+}
+
+namespace {
+
+// The point of triangle abc nearest p (Ericson, Real-Time Collision Detection, 5.1.5).
+Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+}  // namespace
+
+double distance_to(const TriangleMesh& m, const Eigen::Vector3d& p) {
+  double best = std::numeric_limits<double>::infinity(), winding = 0;
+  for (const auto& t : m.triangles) {
+    const Eigen::Vector3d a = m.vertices[t[0]].cast<double>(), b = m.vertices[t[1]].cast<double>(), c = m.vertices[t[2]].cast<double>();
+    best = std::min(best, (closest_on_triangle(p, a, b, c) - p).norm());
+    // Solid angle of the triangle seen from p (Van Oosterom and Strackee).
+    const Eigen::Vector3d x = a - p, y = b - p, z = c - p;
+    const double lx = x.norm(), ly = y.norm(), lz = z.norm();
+    winding += 2.0 * std::atan2(x.dot(y.cross(z)), lx * ly * lz + x.dot(y) * lz + y.dot(z) * lx + z.dot(x) * ly);
+  }
+  return winding / (4.0 * std::numbers::pi) > 0.5 ? 0.0 : best;
 }
 
 std::string manifold_problems(const TriangleMesh& m) {

@@ -26,6 +26,10 @@ struct TriangleMesh {
   double volume() const;
 };
 
+// Distance from p to the nearest point of the mesh's surface, 0 when p lies inside it (by the
+// winding number, meaningful for a closed mesh) [same unit as the vertices].
+double distance_to(const TriangleMesh& m, const Eigen::Vector3d& p);
+
 // Why the mesh is not a closed, consistently wound 2-manifold (empty if it is): with vertices at
 // the same position taken as one, every edge must belong to exactly two triangles that run it in
 // opposite directions. Counts edges used once (a hole), more than twice (faces that touch) and

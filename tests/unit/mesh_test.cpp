@@ -128,6 +128,50 @@ TEST(MeshIo, CommittedMeshesAreWhatTheGeneratorMakes) {
   EXPECT_EQ(files, 17);
 }
 
+TEST(MeshIo, TheCoxaRedesignVariantDrawsItsOwnCoxaAndEveryMeshFitsItsSegment) {
+  dsl::SourceMap sources;
+  const auto cfg = dsl::load_robot(test::source_dir() / "scenarios/robots/robot5_coxa_lateral.yaml", {}, &sources);
+  const auto m = model::compile_model(cfg, "", &sources);
+  EXPECT_NEAR(m.leg("RF").coxa_inclination, 0.0, 1e-12);
+  EXPECT_NEAR(m.leg("RF").l1.x(), 0.0, 1e-12) << "coxa I along the lateral axis";
+  const auto meshes = mesh::load_robot_meshes(cfg, m, &sources);  // refuses a mesh that does not fit
+  const auto* coxa = meshes.find("front", Segment::CoxaI);
+  ASSERT_NE(coxa, nullptr);
+  EXPECT_EQ(coxa->file.parent_path().filename(), "robot5_coxa_lateral");
+  const auto g = mesh::generate_segment(m.leg("RF"), Segment::CoxaI).bounds();
+  EXPECT_LT((coxa->mesh->bounds().max() - g.max()).norm(), 1e-6) << "regenerate meshes/robot5_coxa_lateral";
+  EXPECT_LT((coxa->mesh->bounds().min() - g.min()).norm(), 1e-6);
+  EXPECT_EQ(meshes.find("front", Segment::Femur)->file.parent_path().filename(), "robot5") << "the rest is Robot V's";
+}
+
+TEST(MeshIo, AMeshMadeForAnotherGeometryIsRefusedAndNullDropsItThroughExtends) {
+  // Robot V's inclined coxa mesh on a lateral coxa: refused, naming the key.
+  dsl::SourceMap sources;
+  const auto cfg = dsl::load_robot(test::robot5_file(), {dsl::parse_override("robot.legs.front.coxa_inclination=0deg")}, &sources);
+  const auto m = model::compile_model(cfg, "", &sources);
+  try {
+    (void)mesh::load_robot_meshes(cfg, m, &sources);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("'robot.meshes.legs.front.coxa_I': the mesh front_coxa_I.stl does not fit this robot's coxa_I"), std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("coxa_I: null"), std::string::npos) << msg;
+  }
+  // `coxa_I: null` in an extending file removes the entry: the generated coxa of this geometry.
+  const auto dir = test::fresh_temp_dir("mesh-null");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "lateral.yaml") << "schema_version: 1\nextends: " << test::robot5_file().string()
+                                      << "\nlegs: {front: {coxa_inclination: 0 deg}}\nmeshes: {legs: {front: {coxa_I: null}}}\n";
+  dsl::SourceMap s2;
+  const auto c2 = dsl::load_robot(dir / "lateral.yaml", {}, &s2);
+  const auto m2 = model::compile_model(c2, "", &s2);
+  const auto meshes = mesh::load_robot_meshes(c2, m2, &s2);
+  EXPECT_TRUE(meshes.find("front", Segment::CoxaI)->file.empty()) << "drawn with the generated mesh";
+  EXPECT_FALSE(meshes.find("front", Segment::Femur)->file.empty());
+  std::filesystem::remove_all(dir);
+}
+
 // A robot file extending robot5 with one mesh entry for the front femur.
 std::filesystem::path robot_with_femur_mesh(const std::filesystem::path& dir, const std::string& entry) {
   std::filesystem::create_directories(dir);
@@ -178,9 +222,9 @@ TEST(MeshErrors, MissingEmptyAndUnreadableFilesNameFileAndSegment) {
 TEST(MeshConfig, OffsetUnitAndColourApply) {
   const auto dir = test::fresh_temp_dir("mesh-offset");
   std::filesystem::create_directories(dir);
-  // A 2 x 2 x 2 in cube written in inches.
+  // A 2 x 2 x 2 in cube written in inches, placed over the femur's far joint (4.71, -3.49, 0) in.
   mesh::save_mesh(mesh::box(Eigen::Vector3d::Constant(kIn)), dir / "cube.stl", mesh::MeshFormat::StlBinary, kIn);
-  const auto f = robot_with_femur_mesh(dir, "{file: cube.stl, unit: 1 in, offset: {translation: [3 in, 0 in, 0 in], rotation: [0 deg, 0 deg, 90 deg]}, colour: [1, 0, 0]}");
+  const auto f = robot_with_femur_mesh(dir, "{file: cube.stl, unit: 1 in, offset: {translation: [4.7 in, -3.5 in, 0 in], rotation: [0 deg, 0 deg, 90 deg]}, colour: [1, 0, 0]}");
   dsl::SourceMap sources;
   const auto cfg = dsl::load_robot(f, {}, &sources);
   const auto m = model::compile_model(cfg, "", &sources);
@@ -188,7 +232,7 @@ TEST(MeshConfig, OffsetUnitAndColourApply) {
   const auto* s = meshes.find("front", Segment::Femur);
   ASSERT_NE(s, nullptr);
   EXPECT_NEAR(s->mesh->bounds().sizes().x(), 2 * kIn, 1e-6);
-  EXPECT_TRUE((s->offset * Eigen::Vector3d(kIn, 0, 0)).isApprox(Eigen::Vector3d(3 * kIn, kIn, 0), 1e-9));
+  EXPECT_TRUE((s->offset * Eigen::Vector3d(kIn, 0, 0)).isApprox(Eigen::Vector3d(4.7 * kIn, -2.5 * kIn, 0), 1e-9));
   EXPECT_EQ(s->colour[0], 1.0f);
   EXPECT_EQ(s->colour[1], 0.0f);
   // The other entries still come from robot5.yaml (mesh entries merge key by key).
