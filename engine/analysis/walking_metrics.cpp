@@ -362,8 +362,9 @@ std::vector<record::Metric> walking_report_metrics(const json& m) {
     for (const auto& [name, f] : m["feet"].items()) out.push_back({name + " mean foot position error", value_of(f, {"mean_norm_in"}), "in", ""});
   if (m.contains("contacts"))
     for (const auto& [part, n] : m["contacts"]["counts"].items()) out.push_back({"ground contacts of " + part, n.get<double>(), "", ""});
-  out.push_back({"air used", value_of(m, {"air", "used_std_litres"}), "std L", ""});
-  out.push_back({"air per second", value_of(m, {"air", "std_litres_per_s"}), "std L/s", ""});
+  // Standard litres: L at standard conditions (ANR, 20 degC and 100 kPa), said in the name.
+  out.push_back({"air used at standard conditions", value_of(m, {"air", "used_std_litres"}), "L", ""});
+  out.push_back({"air per second at standard conditions", value_of(m, {"air", "std_litres_per_s"}), "L/s", ""});
   out.push_back({"real-time factor", value_of(m, {"real_time", "factor"}), "", ""});
   return out;
 }

@@ -55,7 +55,8 @@ void BulletRig::add_signals(record::SignalRegistry& registry, int d) {
     for (const auto& line : pneumatics->lines) line_p_.push_back(registry.add(record::line_signal(line.name, "p_gauge"), "Pa", d));
   for (const auto& leg : bullet->layout().legs) contact_.push_back(registry.add(record::leg_signal(leg.name, "contact"), "1", d));
   for (std::size_t i = 0; i < body_.size(); ++i) body_[i] = registry.add(record::kBodySignals[i], i < 3 ? "m" : "rad", d);
-  air_ = registry.add(record::kAirUsedSignal, "std_l", d);
+  air_ = registry.add(record::kAirUsedSignal, "L", d,
+                      "air drawn from the supply since the start, in litres at standard conditions (ANR: 20 degC, 100 kPa, 65 % RH; 1.2041 kg/m^3)");
 }
 
 void BulletRig::set_signals(record::SignalRegistry& registry) const {

@@ -52,8 +52,8 @@ dsl::RenderConfig config(const RenderArgs& a) {
   if (a.no_overlays) c.overlays = {false, false, false, false, c.overlays.contact_height};
   c.video = dsl::VideoMode::Off;
   if (a.width < 16 || a.height < 16 || a.width > 8192 || a.height > 8192)
-    throw InputError(SourceLoc{"--width/--height", 0, 0}, "size", "image size must be 16 to 8192 pixels a side", "");
-  if (a.supersample < 1 || a.supersample > 4) throw InputError(SourceLoc{"--supersample", 0, 0}, "supersample", "supersample must be 1 to 4", "");
+    throw InputError(SourceLoc{"--width/--height", 0, 0}, "", "image size must be 16 to 8192 pixels a side", "");
+  if (a.supersample < 1 || a.supersample > 4) throw InputError(SourceLoc{"--supersample", 0, 0}, "", "supersample must be 1 to 4", "");
   render::validate_render(c, 0, 0, {}, "--view", "--view");
   return c;
 }

@@ -7,23 +7,23 @@ namespace blaberus::dsl {
 std::optional<Quantity> read_quantity(const Node& n, const std::string& path, ParseContext& ctx, const Dim& want,
                                       const FieldOpts& o) {
   if (!n.is_scalar()) {
-    ctx.error(n.loc, path, "expected " + dim_name(want) + ", got " + n.kind_name());
+    ctx.error(n.loc, path, "expected " + a_dim_name(want) + ", got " + n.kind_name());
     return std::nullopt;
   }
   Quantity q;
   try {
     q = parse_quantity(n.scalar);
   } catch (const std::invalid_argument& e) {
-    ctx.error(n.loc, path, std::string(e.what()) + "; expected " + dim_name(want),
+    ctx.error(n.loc, path, std::string(e.what()) + "; expected " + a_dim_name(want),
               want == dims::None ? std::string{} : "units for " + dim_name(want) + ": " + units_for(want));
     return std::nullopt;
   }
   if (!(q.dim == want)) {
     if (q.dim == dims::None)
-      ctx.error(n.loc, path, "'" + n.scalar + "' has no unit; expected " + dim_name(want),
+      ctx.error(n.loc, path, "'" + n.scalar + "' has no unit; expected " + a_dim_name(want),
                 "write it with a unit, one of: " + units_for(want));
     else
-      ctx.error(n.loc, path, "'" + n.scalar + "' is a " + dim_name(q.dim) + "; expected " + dim_name(want),
+      ctx.error(n.loc, path, "'" + n.scalar + "' is " + a_dim_name(q.dim) + "; expected " + a_dim_name(want),
                 "units for " + dim_name(want) + ": " + units_for(want));
     return std::nullopt;
   }

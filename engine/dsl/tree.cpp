@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 namespace blaberus::dsl {
@@ -158,6 +159,9 @@ Node parse_yaml(const std::string& text, const std::string& file) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own guard (about 2000 levels) says only "bad file"; name the limit instead.
+    throw InputError({{loc_of(e.mark, file), "", "nesting is deeper than 64 levels", "a scenario needs a few levels; check for runaway brackets"}});
   } catch (const YAML::Exception& e) {
     throw InputError({{loc_of(e.mark, file), "", "YAML syntax error: " + e.msg, ""}});
   }

@@ -103,6 +103,12 @@ std::string dim_name(const Dim& d) {
   return si_symbol(d);
 }
 
+std::string a_dim_name(const Dim& d) {
+  const std::string name = dim_name(d);
+  if (name == si_symbol(d)) return "a quantity in " + name;
+  return (std::string("aeiou").find(name.front()) != std::string::npos ? "an " : "a ") + name;
+}
+
 std::string si_symbol(const Dim& d) {
   if (d == dims::None) return "";
   if (d == dims::Frequency) return "Hz";

@@ -44,6 +44,8 @@ inline constexpr Dim SonicConductance{4, -1, 1, 0};
 
 // Human name of a dimension ("length", "angle", "mass*length^2", ...).
 std::string dim_name(const Dim& d);
+// The name with its article, for sentences ("a length", "an angle", "a quantity in kg*m^2").
+std::string a_dim_name(const Dim& d);
 // The SI symbol the engine prints a dimension in ("m", "rad", "kg*m^2", ...).
 std::string si_symbol(const Dim& d);
 // Units accepted for a dimension, for messages and the JSON Schema ("in, mm, m, ...").

@@ -110,6 +110,7 @@ void Hdf5Writer::open(const std::vector<SignalInfo>& signals) {
     const hid_t ds = impl->signals.back().dataset.get();
     h5::write_attribute(ds, "unit", s.unit);
     h5::write_attribute(ds, "decimation", s.decimation);
+    if (!s.description.empty()) h5::write_attribute(ds, "description", s.description);
     h5::write_attribute(ds, "time", h5::time_path(s.decimation));
     impl->decimation.push_back(s.decimation);
     if (std::find(impl->time_decimation.begin(), impl->time_decimation.end(), s.decimation) ==

@@ -13,6 +13,7 @@ struct SignalInfo {
   std::string name;    // dot path, "leg.RF.alpha.q"
   std::string unit;    // "rad", "m", "Pa", "1"
   int decimation = 1;  // sampled on ticks divisible by this
+  std::string description{};  // what the unit alone does not say ("at standard conditions"); may be empty
 };
 
 // True when the signal was sampled on `tick` (its cell in that row holds a value).

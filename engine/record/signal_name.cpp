@@ -2,7 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <map>
+#include <tuple>
 #include <vector>
+
+#include "common/text.h"
 
 namespace blaberus::record {
 namespace {
@@ -96,6 +101,62 @@ std::string unit_problem(std::string_view unit) {
 bool glob_match(std::string_view pattern, std::string_view name) {
   if (!signal_pattern_problem(pattern).empty()) return false;
   return parts_match(parts_of(pattern), 0, parts_of(name), 0);
+}
+
+std::vector<std::string> near_patterns(std::string_view pattern, const std::vector<std::string>& names, std::size_t limit) {
+  if (!signal_pattern_problem(pattern).empty()) return {};
+  const auto want = parts_of(pattern);
+  // A pattern with '**' has no part-by-part correspondence; compare it as a whole name.
+  const bool crossing = std::find(want.begin(), want.end(), "**") != want.end();
+  std::size_t budget = 0;
+  for (auto p : want) budget += p.size();
+  budget = std::max<std::size_t>(2, budget / 3);
+  // One wrong part is a likely slip whatever its spelling (leg.RF.*.q for joint.RF.*.q);
+  // several wrong parts only when they are spelled close. Keyed by the part that was replaced
+  // (-1: several), so three coordinates of one part do not crowd out a different part.
+  struct Candidate {
+    int wrong;  // parts replaced: fewer first
+    std::size_t cost;
+    int part;
+    std::string text;
+  };
+  std::map<std::string, Candidate> found;
+  for (const auto& name : names) {
+    Candidate c{1, 0, -1, {}};
+    if (crossing) {
+      c.text = name;
+      c.cost = edit_distance(pattern, name);
+      if (c.cost > budget) continue;
+    } else {
+      const auto have = parts_of(name);
+      if (have.size() != want.size()) continue;
+      int wrong = 0;
+      for (std::size_t i = 0; i < want.size(); ++i) {
+        const bool fits = part_match(want[i], have[i]);
+        if (!fits) {
+          c.cost += edit_distance(want[i], have[i]);
+          c.part = wrong++ == 0 ? static_cast<int>(i) : -1;
+        }
+        c.text += (i ? "." : "") + std::string(fits ? want[i] : have[i]);
+      }
+      if (wrong == 0 || (wrong > 1 && c.cost > budget)) continue;
+      c.wrong = wrong;
+    }
+    auto [it, added] = found.emplace(c.text, c);
+    if (!added && c.cost < it->second.cost) it->second = c;
+  }
+  std::vector<Candidate> ranked;
+  for (const auto& [text, c] : found) ranked.push_back(c);
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const Candidate& a, const Candidate& b) { return std::tie(a.wrong, a.cost) < std::tie(b.wrong, b.cost); });
+  std::vector<std::string> out;
+  std::map<int, int> per_part;
+  for (const auto& c : ranked) {
+    if (out.size() == limit) break;
+    if (++per_part[c.part] > 2) continue;
+    out.push_back(c.text);
+  }
+  return out;
 }
 
 }  // namespace blaberus::record

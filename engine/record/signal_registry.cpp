@@ -25,7 +25,7 @@ namespace {
 
 SignalRegistry::~SignalRegistry() = default;  // writers not closed keep their .partial files
 
-SignalId SignalRegistry::add(std::string name, std::string unit, int decimation) {
+SignalId SignalRegistry::add(std::string name, std::string unit, int decimation, std::string description) {
   if (frozen_) throw std::logic_error("SignalRegistry::add('" + name + "') after freeze()");
   if (auto p = signal_name_problem(name); !p.empty())
     bad_signal(name, "signal name " + p, "for example leg.RF.alpha.q");
@@ -49,7 +49,7 @@ SignalId SignalRegistry::add(std::string name, std::string unit, int decimation)
 
   const auto index = static_cast<std::uint32_t>(signals_.size());
   by_name_.emplace(name, index);
-  signals_.push_back({std::move(name), std::move(unit), decimation});
+  signals_.push_back({std::move(name), std::move(unit), decimation, std::move(description)});
   values_.push_back(std::numeric_limits<double>::quiet_NaN());
   return SignalId{index};
 }

@@ -38,7 +38,7 @@ class SignalRegistry {
   // Registers a signal (before freeze()). Throws InputError naming the signal when the name is
   // malformed or taken, the unit is malformed, decimation < 1, or the name is also a group of
   // another signal ("leg.RF" next to "leg.RF.alpha.q": HDF5 and globs need a clean tree).
-  SignalId add(std::string name, std::string unit, int decimation = 1);
+  SignalId add(std::string name, std::string unit, int decimation = 1, std::string description = {});
 
   // Writers receive every row; the registry owns them. Attached after freeze(), a writer is
   // opened at once. Returns the writer so its statistics stay reachable.

@@ -7,7 +7,7 @@
 //   leg.<LEG>.<target|foot>.<x|y|z>          [m] foot target, FK of the measured angles (BC frame)
 //   leg.<LEG>.<stance | contact | pep_target> commanded stance, foot on the ground, PEP target x [m]
 //   body.<x|y|z|roll|pitch|yaw>              [m], [rad] the body's pose in the world
-//   gait.stance_speed [m/s], air_used [std_l]
+//   gait.stance_speed [m/s], air_used [L, at standard conditions]
 #include <array>
 #include <string>
 #include <string_view>

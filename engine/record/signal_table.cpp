@@ -192,10 +192,11 @@ std::vector<const SignalColumn*> SignalTable::select(std::string_view pattern) c
   if (!out.empty()) return out;
   std::vector<std::string> names;
   for (const auto& c : columns_) names.push_back(c.name);
-  const std::string near = closest_match(pattern, names);
+  auto near = near_patterns(pattern, names);
+  for (auto& n : near) n = "'" + n + "'";
   throw InputError(SourceLoc{source_.string(), 0, 0}, std::string(pattern), "no signal matches this pattern",
-                       near.empty() ? "'*' matches within one dot part, '**' across parts"
-                                    : "did you mean '" + near + "'?");
+                   near.empty() ? "'*' matches within one dot part, '**' across parts; 'blaberus signals RUN' lists them"
+                                : fmt::format("did you mean {}?", fmt::join(near, " or ")));
 }
 
 Series SignalTable::series(const SignalColumn& column) const {

@@ -15,6 +15,7 @@ struct SignalColumn {
   std::string unit;
   std::vector<double> values;  // one per row; NaN where the cell is absent
   std::vector<bool> present;   // false where the signal was not sampled (empty CSV cell)
+  std::string description{};   // signals.h5 only: what the unit alone does not say
 };
 
 // The samples of one signal where it was sampled, for plotting.

@@ -91,6 +91,7 @@ SignalTable SignalTable::read_hdf5(const std::filesystem::path& path) {
     std::string unit;
     int decimation;
     std::vector<double> values;
+    std::string description;
   };
   std::vector<Raw> raw;
   std::map<int, std::vector<double>> times;  // decimation -> sample times
@@ -106,7 +107,8 @@ SignalTable SignalTable::read_hdf5(const std::filesystem::path& path) {
     const auto decimation = h5::read_int_attribute(ds.get(), "decimation");
     if (!unit || !unit_problem(*unit).empty()) src.fail("missing or malformed 'unit' attribute", name);
     if (!decimation || *decimation < 1) src.fail("missing or malformed 'decimation' attribute", name);
-    raw.push_back({*unit, *decimation, read_doubles(src, file.get(), ds_path)});
+    raw.push_back({*unit, *decimation, read_doubles(src, file.get(), ds_path),
+                   h5::read_string_attribute(ds.get(), "description").value_or("")});
     if (!times.contains(*decimation)) {
       const std::string tp = h5::time_path(*decimation);
       times[*decimation] = read_doubles(src, file.get(), tp);
@@ -133,7 +135,7 @@ SignalTable SignalTable::read_hdf5(const std::filesystem::path& path) {
   std::vector<SignalColumn> columns;
   for (std::size_t i = 0; i < names.size(); ++i) {
     SignalColumn col{names[i], raw[i].unit, std::vector<double>(all.size(), std::numeric_limits<double>::quiet_NaN()),
-                     std::vector<bool>(all.size(), false)};
+                     std::vector<bool>(all.size(), false), raw[i].description};
     const auto& rows = rows_of[raw[i].decimation];
     for (std::size_t j = 0; j < rows.size(); ++j) {
       col.values[rows[j]] = raw[i].values[j];

@@ -52,14 +52,18 @@ void validate_render(const dsl::RenderConfig& cfg, double start, double end, con
     auto it = sources.find(k);
     return it != sources.end() ? it->second : SourceLoc{file, 0, 0};
   };
+  // A command-line option (--view) is its own location; it has no key path under it.
+  const bool option = key.rfind("--", 0) == 0;
+  const std::string views_key = option ? std::string{} : key + ".views";
   std::vector<std::string> names{"iso", "side", "top", "front"};
   for (const auto& [n, c] : cfg.cameras) names.push_back(n);
-  if (cfg.views.empty()) diags.push_back({loc(key + ".views"), key + ".views", "no views to render", "e.g. views: [iso, side]"});
+  if (cfg.views.empty()) diags.push_back({loc(key + ".views"), views_key, "no views to render", "e.g. views: [iso, side]"});
   for (std::size_t i = 0; i < cfg.views.size(); ++i) {
     if (known_view(cfg.views[i], cfg)) continue;
     const std::string near = closest_match(cfg.views[i], names);
-    diags.push_back({loc(fmt::format("{}.views[{}]", key, i)), key + ".views", "unknown view '" + cfg.views[i] + "'",
-                     near.empty() ? "views are iso, side, top, front or a camera named under cameras" : "did you mean '" + near + "'?"});
+    const std::string all = option ? "views are iso, side, top and front" : "views are iso, side, top, front or a camera named under cameras";
+    diags.push_back({loc(fmt::format("{}.views[{}]", key, i)), views_key, "unknown view '" + cfg.views[i] + "'",
+                     near.empty() ? all : "did you mean '" + near + "'?"});
   }
   for (std::size_t i = 0; i < cfg.at.size(); ++i) {
     const double t = cfg.at[i].si;

@@ -33,6 +33,6 @@ o="$(expect2 fk --leg RF --angles "gamma=-30deg beta=-50deg")"; grep -q "no angl
 o="$(expect2 fk --leg RF --angles "gamma=-30 beta=-50deg alpha=30deg cf=10deg ft=0deg")"; grep -q "has no unit" <<<"$o" || fail "bare number accepted: $o"
 o="$(expect2 fk --leg XX --angles "beta=0deg")"; grep -q "unknown leg 'XX'" <<<"$o" || fail "unknown leg not named: $o"
 expect2 run no/such/file.yaml >/dev/null
-o="$(expect2 fk --leg RF --angles "gamma=0deg beta=0deg alpha=0deg cf=0deg ft=0deg" --set robot.legs.front.femur=5deg)"; grep -q "expected length" <<<"$o" || fail "wrong-unit --set accepted: $o"
+o="$(expect2 fk --leg RF --angles "gamma=0deg beta=0deg alpha=0deg cf=0deg ft=0deg" --set robot.legs.front.femur=5deg)"; grep -q "expected a length" <<<"$o" || fail "wrong-unit --set accepted: $o"
 "$exe" validate scenarios/*.yaml >/dev/null || fail "a shipped scenario does not validate"
 echo "fk_and_help: all checks passed"

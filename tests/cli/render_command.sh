@@ -41,6 +41,8 @@ printf 'garbage' >"$tmp/garbage.stl"
 sed "s|missing_tibia.stl|$tmp/garbage.stl|" "$tmp/badmesh.yaml" >"$tmp/badmesh2.yaml"
 expect2 "unreadable mesh" "garbage.stl" "$exe" render --robot "$tmp/badmesh2.yaml" -o "$tmp/x.png"
 expect2 "unknown view" "unknown view 'sideways'" "$exe" render --view sideways -o "$tmp/x.png"
+# The option is named as the user typed it, not as a scenario key (no '--view.views').
+expect2 "unknown view, exact" "--view: error: unknown view 'sideways'" "$exe" render --view sideways -o "$tmp/x.png"
 printf 'schema_version: 1\nlegs:\n  RF: {knee: 10 deg}\n' >"$tmp/badpose.yaml"
 expect2 "bad pose" "no joint 'knee'" "$exe" render --pose "$tmp/badpose.yaml" -o "$tmp/x.png"
 [ ! -e "$tmp/x.png" ] || fail "a failed render wrote its output"

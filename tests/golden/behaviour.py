@@ -67,6 +67,16 @@ RENAMED = [
     (r"^gait\.(RF|RM|RR|LF|LM|LR)\.", r"leg.\1."),
 ]
 
+# Metric leaves renamed or restated since the recording, with why: (pattern on the old key,
+# replacement, {old value: new value} or None).
+METRIC_CHANGES = [
+    # Issue 13: standard litres are written L, the standard conditions said in the name.
+    (r"^metrics\.json\.air used\.", "metrics.json.air used at standard conditions.", None),
+    (r"^metrics\.json\.air per second\.", "metrics.json.air per second at standard conditions.", None),
+    (r"^metrics\.json\.air used at standard conditions\.unit$", None, {"std L": "L"}),
+    (r"^metrics\.json\.air per second at standard conditions\.unit$", None, {"std L/s": "L/s"}),
+]
+
 # Columns a case no longer records, and why (checked: they must be gone, not silently kept).
 DROPPED = {
     "air_walking_kinematic": {
@@ -208,6 +218,16 @@ def renamed(old):
     return old
 
 
+def changed_metric(key, value):
+    for pattern, repl, values in METRIC_CHANGES:
+        if re.search(pattern, key):
+            if repl is not None:
+                key = re.sub(pattern, repl, key)
+            if values is not None and isinstance(value, str):
+                value = values.get(value, value)
+    return key, value
+
+
 def check(cli, golden_path):
     with open(golden_path) as f:
         golden = json.load(f)
@@ -220,7 +240,8 @@ def check(cli, golden_path):
     finally:
         shutil.rmtree(out, ignore_errors=True)
     problems = []
-    for key, want in golden["metrics"].items():
+    for old_key, want in golden["metrics"].items():
+        key, want = changed_metric(old_key, want)
         if key not in metrics:
             problems.append(f"metric {key}: missing (was {want!r})")
         elif not close(want, metrics[key]):

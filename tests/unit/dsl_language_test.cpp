@@ -89,7 +89,7 @@ TEST_F(TempFiles, AllErrorsOfAFileInOnePassWithDidYouMean) {
     EXPECT_NE(msg.find("bad.yaml:5:3: error: 'workspace.samples_per_jont': unknown key (did you mean 'samples_per_joint'?)"),
               std::string::npos)
         << msg;
-    EXPECT_NE(msg.find("bad.yaml:6:14: error: 'workspace.grid_cell': '3' has no unit; expected length"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("bad.yaml:6:14: error: 'workspace.grid_cell': '3' has no unit; expected a length"), std::string::npos) << msg;
     EXPECT_NE(msg.find("bad.yaml:7:9: error: 'workspace.legs': expected a list"), std::string::npos) << msg;
   }
 }

@@ -54,12 +54,12 @@ const std::vector<BadCase> kCases = {
   {"unknown_key.yaml",               5, {"'workspace.samples_per_jiont'", "unknown key", "did you mean 'samples_per_joint'?"}},
   {"unknown_top_key.yaml",           3, {"'backnd'", "unknown key", "did you mean 'backend'?"}},
   {"unknown_robot_key.yaml",         7, {"'robot.legs.front.femurr'", "unknown key", "did you mean 'femur'?"}},
-  {"wrong_unit_length_for_angle.yaml", 6, {"'robot.legs.front.coxa_inclination'", "'30 in' is a length; expected angle", "rad, deg"}},
-  {"missing_unit.yaml",              4, {"'workspace.grid_cell'", "'0.25' has no unit; expected length"}},
+  {"wrong_unit_length_for_angle.yaml", 6, {"'robot.legs.front.coxa_inclination'", "'30 in' is a length; expected an angle", "rad, deg"}},
+  {"missing_unit.yaml",              4, {"'workspace.grid_cell'", "'0.25' has no unit; expected a length"}},
   {"unknown_unit.yaml",              4, {"'workspace.grid_cell'", "unknown unit 'inch'"}},
   {"unit_power_overflow.yaml",       5, {"'workspace.grid_cell'", "unknown unit 'm^2147483647'"}},
   {"unit_power_int_min.yaml",        5, {"'workspace.grid_cell'", "unknown unit 'm^-2147483648'"}},
-  {"list_for_number.yaml",           4, {"'workspace.grid_cell'", "expected length, got a list"}},
+  {"list_for_number.yaml",           4, {"'workspace.grid_cell'", "expected a length, got a list"}},
   {"text_for_int.yaml",              4, {"'workspace.samples_per_joint'", "expected a whole number, got 'many'"}},
   {"unknown_enum.yaml",              3, {"'backend'", "'kinematik' is not one of", "did you mean 'kinematic'?"}},
   {"unknown_enum_figure_format.yaml", 4, {"'output.figure_formats[1]'", "'svgg' is not one of", "did you mean 'svg'?"}},
@@ -105,7 +105,7 @@ const std::vector<BadCase> kCases = {
   {"alias_bomb.yaml",                4, {"more than 500,000 nodes"}},
   {"pneumatics_unknown_key.yaml",    8, {"'robot.pneumatics.muscle_types.dmsp20.alpha00'", "unknown key", "did you mean 'alpha0'?"}},
   {"pneumatics_polytropic_too_high.yaml", 6, {"'robot.pneumatics.polytropic_exponent'", "above the maximum 1.4"}},
-  {"pneumatics_pressure_as_length.yaml", 7, {"'robot.pneumatics.supply.regulator_pressure_gauge'", "'90 in' is a length; expected pressure"}},
+  {"pneumatics_pressure_as_length.yaml", 7, {"'robot.pneumatics.supply.regulator_pressure_gauge'", "'90 in' is a length; expected a pressure"}},
   {"pneumatics_unknown_muscle_type.yaml", 11, {"'robot.pneumatics.joints.front.cf.flexor.muscles[0].type'", "unknown muscle type 'dmsp99'", "dmsp20"}},
   {"pneumatics_unknown_valve_model.yaml", 5, {"'pneumatics.valve_model'", "did you mean 'switching'?"}},
   {"joint_step_unknown_joint.yaml",  5, {"'joint_step.joint'", "no joint named 'RF.cff'"}},
@@ -331,7 +331,8 @@ const std::vector<BadSet> kBadSets = {
     {"no_equals", "workspace.samples_per_joint", {"expected key.path=value"}},
     {"empty_key", "=5", {"expected key.path=value"}},
     {"below_minimum", "workspace.samples_per_joint=1", {"value 1 is below the minimum 2"}},
-    {"length_for_angle", "robot.legs.front.coxa_inclination=3 in", {"'3 in' is a length; expected angle"}},
+    {"length_for_angle", "robot.legs.front.coxa_inclination=3 in", {"'3 in' is a length; expected an angle"}},
+    {"angle_for_length", "robot.legs.front.femur=5 deg", {"'5 deg' is an angle; expected a length"}},
     {"unknown_key", "workspace.gird_cell=1 in", {"'workspace.gird_cell'", "did you mean 'grid_cell'?"}},
     {"index_past_end", "workspace.legs.5=RF", {"index 5 is past the end of a list of 1"}},
     {"inside_a_value", "name.x=1", {"cannot set 'x' inside a single value"}},
@@ -478,6 +479,22 @@ TEST(MalformedScenarioGenerated, LongSignChainIsBadInputNotAStackOverflow) {
   EXPECT_EQ(r.exit_code, 2) << head(r.err);
   expect_no_sanitizer_report(r);
   EXPECT_NE(r.err.find(f.string() + ":4:"), std::string::npos) << head(r.err);
+}
+
+// Flow brackets nested past yaml-cpp's own guard: its exception says only "bad file".
+TEST(MalformedScenarioGenerated, NestingPastTheParsersGuardNamesTheDepthLimit) {
+  TempDir dir;
+  const fs::path f = dir.path() / "deep_600.yaml";
+  {
+    std::ofstream o(f);
+    o << "schema_version: 1\nparams:\n  x: " << std::string(600, '[') << std::string(600, ']') << "\n";
+  }
+  TempDir cwd;
+  const auto r = run_cli({"validate", f.string()}, cwd.path());
+  EXPECT_EQ(r.exit_code, 2) << head(r.err);
+  EXPECT_NE(r.err.find(f.string() + ":3:"), std::string::npos) << head(r.err);
+  EXPECT_NE(r.err.find("nesting is deeper than 64 levels"), std::string::npos) << head(r.err);
+  EXPECT_EQ(r.err.find("bad file"), std::string::npos) << head(r.err);
 }
 
 // Parameters that use later parameters twice: p0 = ${p1} + ${p1}, p1 = ${p2} + ${p2}, ... Each

@@ -203,7 +203,7 @@ TEST(GroundModelConfig, TakesSpringsInAnyForcePerLengthUnit) {
   dsl::read_value(bad, g, "dynamics.ground", bctx, {});
   ASSERT_EQ(bctx.diags.size(), 1u);
   EXPECT_EQ(bctx.diags[0].key_path, "dynamics.ground.stiffness");
-  EXPECT_EQ(bctx.diags[0].message, "'5 N' is a force; expected force per length");
+  EXPECT_EQ(bctx.diags[0].message, "'5 N' is a force; expected a force per length");
   EXPECT_EQ(bctx.diags[0].hint, "units for force per length: N/m, kN/m, lbf/in, kg/s^2");
 }
 
