@@ -300,16 +300,6 @@ json ratio(const char* key, double num_v, double den, const char* why) {
   return e;
 }
 
-double value_of(const json& j, std::initializer_list<const char*> path) {
-  const json* p = &j;
-  for (const char* k : path) {
-    if (!p->is_object() || !p->contains(k)) return kNaN;
-    p = &(*p)[k];
-  }
-  if (p->is_boolean()) return p->get<bool>() ? 1.0 : 0.0;
-  return p->is_number() ? p->get<double>() : kNaN;
-}
-
 }  // namespace
 
 json walking_metrics(const WalkingTrace& tr) {
@@ -321,6 +311,8 @@ json walking_metrics(const WalkingTrace& tr) {
   m["window"] = w.reason.empty() ? json{{"start_s", w.t0}, {"end_s", w.t1}, {"cycles", w.has_cycles() ? json(w.cycles) : json(nullptr)}}
                                  : json{{"start_s", nullptr}, {"end_s", nullptr}, {"cycles", nullptr}, {"reason", w.reason}};
   if (!w.cycle_note.empty()) m["window"]["cycles_reason"] = w.cycle_note;
+  else if (w.reason.empty() && !w.has_cycles())
+    m["window"]["cycles_reason"] = "no fixed cycle period (the Cruse network's steps are not periodic): every sample after settle is used";
   m["joints"] = joint_errors(tr, w);
   m["feet"] = foot_errors(tr, w);
   m["forward_velocity"] = forward_velocity(tr, w);
@@ -335,38 +327,6 @@ json walking_metrics(const WalkingTrace& tr) {
   rt["cpu_s"] = num(tr.cpu_seconds);
   m["real_time"] = rt;
   return m;
-}
-
-std::vector<record::Metric> walking_report_metrics(const json& m) {
-  std::vector<record::Metric> out;
-  out.push_back({"forward velocity", value_of(m, {"forward_velocity", "in_per_s"}), "in/s", "7.32 tripod, 6.47 Cruse (ch. 7.3)"});
-  out.push_back({"forward velocity (SI)", value_of(m, {"forward_velocity", "m_per_s"}), "m/s", ""});
-  out.push_back({"whole cycles used", value_of(m, {"window", "cycles"}), "cycles", ""});
-  out.push_back({"body bounce / body height", 100 * value_of(m, {"body_motion", "fraction_of_body_height"}), "%",
-                 "12 (fig. 65; cockroach 10)"});
-  out.push_back({"body bounce / standing height", 100 * value_of(m, {"body_motion", "fraction_of_standing_height"}), "%", ""});
-  out.push_back({"body bounce peak-to-peak", value_of(m, {"body_motion", "peak_to_peak_in"}), "in", ""});
-  for (const char* a : {"roll", "pitch", "yaw"})
-    out.push_back({fmt::format("{} range per cycle", a), value_of(m, {"body_motion", (std::string(a) + "_mean_cycle_range_deg").c_str()}), "deg", ""});
-  out.push_back({"min body height", value_of(m, {"stability", "min_body_height_in"}), "in", ""});
-  out.push_back({"max |roll|", value_of(m, {"stability", "max_abs_roll_deg"}), "deg", ""});
-  out.push_back({"max |pitch|", value_of(m, {"stability", "max_abs_pitch_deg"}), "deg", ""});
-  out.push_back({"fell", value_of(m, {"stability", "fell"}), "", ""});
-  out.push_back({"fell at", value_of(m, {"stability", "fell_at_s"}), "s", ""});
-  if (m.contains("joints"))
-    for (const auto& [name, j] : m["joints"].items()) {
-      out.push_back({name + " mean |error|", value_of(j, {"mean_abs_deg"}), "deg", ""});
-      out.push_back({name + " max |error|", value_of(j, {"max_abs_deg"}), "deg", ""});
-    }
-  if (m.contains("feet"))
-    for (const auto& [name, f] : m["feet"].items()) out.push_back({name + " mean foot position error", value_of(f, {"mean_norm_in"}), "in", ""});
-  if (m.contains("contacts"))
-    for (const auto& [part, n] : m["contacts"]["counts"].items()) out.push_back({"ground contacts of " + part, n.get<double>(), "", ""});
-  // Standard litres: L at standard conditions (ANR, 20 degC and 100 kPa), said in the name.
-  out.push_back({"air used at standard conditions", value_of(m, {"air", "used_std_litres"}), "L", ""});
-  out.push_back({"air per second at standard conditions", value_of(m, {"air", "std_litres_per_s"}), "L/s", ""});
-  out.push_back({"real-time factor", value_of(m, {"real_time", "factor"}), "", ""});
-  return out;
 }
 
 }  // namespace blaberus::analysis

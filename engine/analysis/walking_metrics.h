@@ -13,7 +13,6 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/walking_trace.h"
-#include "record/report.h"
 
 namespace blaberus::analysis {
 
@@ -26,8 +25,5 @@ inline constexpr double kFallTiltDeg = 30.0;
 // odd data (empty, short, mismatched lengths, NaN): the affected part becomes null + "reason".
 nlohmann::json walking_metrics(const WalkingTrace& trace);
 
-// The headline numbers of walking_metrics() as report rows, with the seed's chapter 7 values
-// beside forward velocity and bounce (for RunFolder::write_metrics and the report table).
-std::vector<record::Metric> walking_report_metrics(const nlohmann::json& metrics);
 
 }  // namespace blaberus::analysis

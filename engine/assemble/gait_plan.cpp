@@ -44,4 +44,24 @@ std::vector<double> initial_phases(const dsl::Scenario& s) {
   return p;
 }
 
+std::vector<std::pair<std::string, std::string>> gait_facts(const dsl::Scenario& s) {
+  constexpr double kIn = 0.0254;
+  const auto& g = s.gait;
+  std::vector<std::pair<std::string, std::string>> facts;
+  if (g.generator == dsl::GaitGenerator::Tripod) {
+    const double stroke = g.front.aep.si - g.front.pep.si;
+    const double stance = g.tripod.stance_fraction * g.tripod.period.si;
+    facts.emplace_back("gait", fmt::format("pre-planned tripod, period {:g} s, duty factor {:g}", g.tripod.period.si, g.tripod.stance_fraction));
+    facts.emplace_back("commanded speed", fmt::format("{:.3g} in/s (front stroke {:g} in in {:g} s of stance)", stroke / stance / kIn,
+                                                       stroke / kIn, stance));
+  } else {
+    facts.emplace_back("gait", "Cruse network");
+    std::string speed = fmt::format("{:g} in/s stance, {:g} in/s swing (front legs)", g.speed.si / kIn, g.swing_speed.si / kIn);
+    for (const auto& e : g.timeline)
+      if (e.speed) speed += fmt::format("; {:g} in/s from {:g} s", e.speed->si / kIn, e.at.si);
+    facts.emplace_back("commanded speed", speed);
+  }
+  return facts;
+}
+
 }  // namespace blaberus::assemble

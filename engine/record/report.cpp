@@ -44,6 +44,7 @@ nlohmann::ordered_json metrics_json(const std::vector<Metric>& metrics) {
     e["value"] = std::isnan(m.value) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(m.value);
     e["unit"] = m.unit;
     if (!m.seed.empty()) e["seed"] = m.seed;
+    if (std::isnan(m.value) && !m.why.empty()) e["why"] = m.why;
     j[m.name] = std::move(e);
   }
   return j;
@@ -54,16 +55,50 @@ std::string render_report(const Report& report) {
   std::string md = "# " + cell(report.title.empty() ? "Run report" : report.title) + "\n\n";
   if (!report.summary.empty()) md += report.summary + "\n\n";
 
+  if (!report.facts.empty()) {
+    md += "## Run\n\n";
+    for (const auto& [what, value] : report.facts) md += fmt::format("- {}: {}\n", what, value);
+    md += "\n";
+  }
+
   if (!report.metrics.empty()) {
     const bool seed = std::any_of(report.metrics.begin(), report.metrics.end(),
                                   [](const Metric& m) { return !m.seed.empty(); });
     md += seed ? "| Metric | Value | Unit | Seed |\n|:--|--:|:--|:--|\n" : "| Metric | Value | Unit |\n|:--|--:|:--|\n";
+    // Reasons are numbered once each: six legs with the same reason share one note.
+    std::vector<std::string> whys;
     for (const auto& m : report.metrics) {
-      md += fmt::format("| {} | {} | {} |", cell(m.name), format_value(m.value), cell(m.unit));
+      std::string value = format_value(m.value);
+      if (std::isnan(m.value) && !m.why.empty()) {
+        auto it = std::find(whys.begin(), whys.end(), m.why);
+        if (it == whys.end()) it = whys.insert(whys.end(), m.why);
+        value += fmt::format(" [{}]", it - whys.begin() + 1);
+      }
+      md += fmt::format("| {} | {} | {} |", cell(m.name), value, cell(m.unit));
       if (seed) md += fmt::format(" {} |", cell(m.seed));
       md += "\n";
     }
     md += "\n";
+    for (std::size_t i = 0; i < whys.size(); ++i) md += fmt::format("[{}] n/a: {}\n", i + 1, cell(whys[i]));
+    if (!whys.empty()) md += "\n";
+  }
+
+  for (const auto& t : report.tables) {
+    if (!t.title.empty()) md += "### " + cell(t.title) + "\n\n";
+    md += "|";
+    for (const auto& h : t.header) md += " " + cell(h) + " |";
+    md += "\n|";
+    for (std::size_t c = 0; c < t.header.size(); ++c) md += c == 0 ? ":--|" : "--:|";
+    md += "\n";
+    for (const auto& row : t.rows) {
+      if (row.size() != t.header.size())
+        throw std::invalid_argument(fmt::format("table '{}': a row of {} cells under {} headings", t.title, row.size(), t.header.size()));
+      md += "|";
+      for (const auto& c : row) md += " " + cell(c) + " |";
+      md += "\n";
+    }
+    md += "\n";
+    if (!t.note.empty()) md += t.note + "\n\n";
   }
 
   if (!report.figures.empty()) {

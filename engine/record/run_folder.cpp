@@ -163,6 +163,21 @@ void RunFolder::write_metrics(const std::vector<Metric>& metrics) const {
                     metrics_json(metrics).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
-void RunFolder::write_report(const Report& report) const { write_file_atomic(dir_ / "report.md", render_report(report)); }
+// Every report starts its "Run" list with what the manifest knows: the scenario file and the
+// --set overrides, so a figure in a paper can be traced to the command that made it.
+void RunFolder::write_report(const Report& report) const {
+  Report r = report;
+  std::vector<std::pair<std::string, std::string>> facts;
+  if (fields_.contains("scenario_file") && fields_.at("scenario_file").is_string())
+    facts.emplace_back("scenario", "`" + fields_.at("scenario_file").get<std::string>() + "`");
+  if (fields_.contains("overrides") && fields_.at("overrides").is_array()) {
+    std::string sets;
+    for (const auto& o : fields_.at("overrides"))
+      if (o.is_string()) sets += (sets.empty() ? "" : ", ") + std::string("`--set ") + o.get<std::string>() + "`";
+    facts.emplace_back("overrides", sets.empty() ? "none" : sets);
+  }
+  r.facts.insert(r.facts.begin(), facts.begin(), facts.end());
+  write_file_atomic(dir_ / "report.md", render_report(r));
+}
 
 }  // namespace blaberus::record

@@ -195,20 +195,30 @@ bool run_gait(TaskContext& ctx) {
   const auto gm = analysis::gait_metrics(r.events, static_cast<int>(model.legs.size()), s.gait.settle_threshold, r.end_time);
   const bool tripod = s.gait.generator == dsl::GaitGenerator::Tripod;
   std::vector<record::Metric> metrics;
+  // The per-leg metrics use the second half of the run; a short run has too few steps there.
+  const std::string half = fmt::format("the second half of the run ({:g} s to {:g} s), which the gait metrics use", 0.5 * r.end_time, r.end_time);
+  auto with_why = [](record::Metric m, const std::string& why) {
+    if (std::isnan(m.value)) m.why = why;
+    return m;
+  };
   for (std::size_t l = 0; l < model.legs.size(); ++l) {
     const auto& n = model.legs[l].name;
     const auto& lm = gm.legs[l];
-    metrics.push_back({n + " period", lm.period, "s", tripod ? "1.2 (fig. 33)" : ""});
-    metrics.push_back({n + " duty factor", lm.duty_factor, "", tripod ? "0.5 (fig. 33)" : ""});
-    metrics.push_back({n + " stance length", lm.stance_length / kIn, "in", ""});
-    metrics.push_back({n + " steps per RF cycle", lm.steps_per_cycle, "", ""});
-    metrics.push_back({n + " phase lag behind RF", lm.phase_lag, "cycles", fmt::format("{} (tripod)", analysis::tripod_phase(static_cast<int>(l)))});
+    const std::string few_steps = "fewer than two lift-offs of " + n + " in " + half + "; run longer";
+    metrics.push_back(with_why({n + " period", lm.period, "s", tripod ? "1.2 (fig. 33)" : ""}, few_steps));
+    metrics.push_back(with_why({n + " duty factor", lm.duty_factor, "", tripod ? "0.5 (fig. 33)" : ""},
+                               std::isnan(lm.period) ? few_steps : "no whole stance of " + n + " in " + half));
+    metrics.push_back(with_why({n + " stance length", lm.stance_length / kIn, "in", ""}, "no whole stance of " + n + " in " + half));
+    metrics.push_back(with_why({n + " steps per RF cycle", lm.steps_per_cycle, "", ""}, "no whole RF cycle in " + half));
+    metrics.push_back(with_why({n + " phase lag behind RF", lm.phase_lag, "cycles", fmt::format("{} (tripod)", analysis::tripod_phase(static_cast<int>(l)))},
+                               "no lift-off of " + n + " inside a whole RF cycle in " + half));
     metrics.push_back({n + " PEP clamps", static_cast<double>(r.clamps[l]), "", ""});
     metrics.push_back({n + " ticks held at the workspace edge", static_cast<double>(r.held[l]), "", ""});
   }
   metrics.push_back({"tripod settled", gm.settled ? 1.0 : 0.0, "", ""});
-  metrics.push_back({"tripod settle time", gm.settled ? gm.settle_time : std::nan(""), "s", ""});
-  metrics.push_back({"tripod settle cycle", gm.settled ? static_cast<double>(gm.settle_cycle) : std::nan(""), "RF cycles", ""});
+  const std::string unsettled = fmt::format("the legs did not keep the tripod relation for the last 3 RF cycles ({} RF cycles in all)", gm.rf_cycles);
+  metrics.push_back(with_why({"tripod settle time", gm.settled ? gm.settle_time : std::nan(""), "s", ""}, unsettled));
+  metrics.push_back(with_why({"tripod settle cycle", gm.settled ? static_cast<double>(gm.settle_cycle) : std::nan(""), "RF cycles", ""}, unsettled));
   metrics.push_back({"RF cycles", static_cast<double>(gm.rf_cycles), "", ""});
   metrics.push_back({"path warnings (points inside the workspace margin)", static_cast<double>(plan.report.warnings.size()), "", ""});
   metrics.push_back({"IK answers off target by > 0.05 in", static_cast<double>(r.ik_off_target), "", ""});
@@ -231,6 +241,8 @@ bool run_gait(TaskContext& ctx) {
     summary += "\n";
   }
   rep.summary = summary;
+  rep.facts = {{"task", fmt::format("gait on the kinematic plant, {:g} s (metrics over the second half)", s.gait.duration.si)}};
+  for (auto& f : assemble::gait_facts(s)) rep.facts.push_back(std::move(f));
   rep.metrics = metrics;
   rep.figures = {"figures/footfall.png", "figures/foot_paths.png", "figures/pep_targets.png"};
   rep.figures.insert(rep.figures.end(), snaps.shown.begin(), snaps.shown.end());

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/walking_metrics.h"
+#include "analysis/walking_report.h"
 #include "assemble/controller_run.h"
 #include "assemble/controller_setup.h"
 #include "assemble/ik_setup.h"
@@ -85,7 +86,7 @@ bool run_walking(TaskContext& ctx) {
   nlohmann::json metrics = analysis::walking_metrics(tr);
   metrics["run"] = {{"status", std::string(seam::to_string(result.status))}, {"summary", result.summary()},
                     {"ik_off_target", run.controller().ik_off_target()}, {"backend", std::string(dsl::enum_name(s.backend))},
-                    {"mode", std::string(dsl::enum_name(s.walking.mode))}};
+                    {"mode", std::string(dsl::enum_name(s.walking.mode))}, {"gait", std::string(dsl::enum_name(s.gait.generator))}};
   rig.add_metrics(metrics);
   auto report_metrics = analysis::walking_report_metrics(metrics);
   ctx.run.write_metrics(report_metrics);
@@ -104,7 +105,12 @@ bool run_walking(TaskContext& ctx) {
   for (const auto& f : result.faults) rep.summary += "\n- " + f.str();
   for (const auto& note : {snaps.note, run.recording_note()})
     if (!note.empty()) rep.summary += "\n\n" + note;
-  rep.metrics = report_metrics;
+  rep.facts = {{"task", fmt::format("walking, {} mode, {:g} s (metrics after {:g} s)", dsl::enum_name(s.walking.mode), s.walking.duration.si,
+                                    s.walking.settle.si)},
+               {"backend", rig.label()}};
+  for (auto& f : assemble::gait_facts(s)) rep.facts.push_back(std::move(f));
+  rep.metrics = analysis::walking_report_metrics(metrics, false);
+  rep.tables = {analysis::walking_joint_error_table(metrics)};
   rep.figures = figures;
   ctx.run.write_report(rep);
   fail_if_not_finished(result, ctx);

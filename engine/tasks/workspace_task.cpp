@@ -38,6 +38,7 @@ struct LegResult {
   std::size_t points = 0;
   std::size_t reachable_cells = 0;
   std::vector<kinematics::SliceExtent> slices;
+  double side = 1.0;  // -1 for a left leg: stance slices are mirrored
 };
 
 void write_cloud_csv(const std::filesystem::path& path, const model::LegModel& leg,
@@ -190,9 +191,13 @@ bool run_workspace(TaskContext& ctx) {
     if (ctx.stop) return false;
     r.points = cloud.size();
     r.reachable_cells = grid.size();
+    // A slice's y is written for the right-side legs (like the foot paths); a left leg's cloud is
+    // the mirror image, so its slice is at -y.
+    const double side = leg.side == model::Side::Left ? -1.0 : 1.0;
+    r.side = side;
     for (const auto& sl : w.stance_slices) {
       std::optional<double> y;
-      if (sl.y) y = sl.y->si;
+      if (sl.y) y = side * sl.y->si;
       r.slices.push_back(kinematics::slice_x_extent(cloud, sl.z.si, y, sl.tolerance.si));
     }
     write_cloud_csv(ctx.run.file("workspace_" + name + ".csv"), leg, qs, cloud);
@@ -215,7 +220,7 @@ bool run_workspace(TaskContext& ctx) {
       const auto& sc = w.stance_slices[i];
       const auto& s = r.slices[i];
       nlohmann::ordered_json sj{{"z_in", sc.z.si / kIn}, {"points", s.points}};
-      if (sc.y) sj["y_in"] = sc.y->si / kIn;
+      if (sc.y) sj["y_in"] = r.side * sc.y->si / kIn;
       if (s.points) {
         sj["x_in"] = range(s.x_min / kIn, s.x_max / kIn);
         sj["stance_length_in"] = (s.x_max - s.x_min) / kIn;
@@ -243,12 +248,14 @@ bool run_workspace(TaskContext& ctx) {
     for (std::size_t i = 0; i < r.slices.size(); ++i) {
       const auto& sc = w.stance_slices[i];
       const auto& s = r.slices[i];
-      const std::string where = sc.y ? fmt::format("z = {:g} in, y = {:g} in", sc.z.si / kIn, sc.y->si / kIn)
+      const std::string where = sc.y ? fmt::format("z = {:g} in, y = {:g} in", sc.z.si / kIn, r.side * sc.y->si / kIn)
                                      : fmt::format("z = {:g} in", sc.z.si / kIn);
       const bool seed_rear = r.leg == "RR" && std::abs(sc.z.si / kIn + 8) < 1e-9;
-      metrics.push_back({fmt::format("{} stance length at {}", r.leg, where),
-                         s.points ? (s.x_max - s.x_min) / kIn : std::nan(""), "in",
-                         seed_rear ? "4 (between x = -14 and -10, ch. 3.1.3)" : ""});
+      record::Metric m{fmt::format("{} stance length at {}", r.leg, where), s.points ? (s.x_max - s.x_min) / kIn : std::nan(""), "in",
+                       seed_rear ? "4 (between x = -14 and -10, ch. 3.1.3)" : ""};
+      if (!s.points)
+        m.why = fmt::format("no foot position of the sweep lies within {:g} in of the slice", sc.tolerance.si / kIn);
+      metrics.push_back(std::move(m));
     }
     metrics.push_back({fmt::format("{} reachable cells", r.leg), static_cast<double>(r.reachable_cells),
                        fmt::format("cells of {:g} in", w.grid_cell.si / kIn), ""});

@@ -50,3 +50,29 @@ TEST(RecordReport, AbsoluteFigurePathIsRefused) {
   r.figures = {"/tmp/q.png"};
   EXPECT_THROW(render_report(r), std::invalid_argument);
 }
+
+TEST(RecordReport, FactsWhyNotesAndTables) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Report r;
+  r.title = "Gait";
+  r.facts = {{"gait", "tripod"}, {"commanded speed", "7.5 in/s"}};
+  r.metrics = {{"RF period", nan, "s", "", "fewer than two lift-offs"},
+               {"RM period", nan, "s", "", "fewer than two lift-offs"},
+               {"settle time", nan, "s", "", "did not settle"},
+               {"cot", nan, "1", ""}};
+  r.tables = {{"Errors [deg]", {"joint", "RF", "RR"}, {{"gamma", "1.00 / 2.00", "-"}}, "a note"}};
+  EXPECT_EQ(render_report(r),
+            "# Gait\n\n"
+            "## Run\n\n- gait: tripod\n- commanded speed: 7.5 in/s\n\n"
+            "| Metric | Value | Unit |\n|:--|--:|:--|\n"
+            "| RF period | n/a [1] | s |\n"
+            "| RM period | n/a [1] | s |\n"
+            "| settle time | n/a [2] | s |\n"
+            "| cot | n/a | 1 |\n\n"
+            "[1] n/a: fewer than two lift-offs\n"
+            "[2] n/a: did not settle\n\n"
+            "### Errors [deg]\n\n| joint | RF | RR |\n|:--|--:|--:|\n| gamma | 1.00 / 2.00 | - |\n\na note\n\n");
+  EXPECT_EQ(metrics_json(r.metrics).dump().find(R"("RF period":{"value":null,"unit":"s","why":"fewer than two lift-offs"})") != std::string::npos, true);
+  r.tables[0].rows[0].pop_back();
+  EXPECT_THROW(render_report(r), std::invalid_argument);
+}

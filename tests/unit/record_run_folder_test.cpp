@@ -184,16 +184,26 @@ TEST(RecordRunFolder, SubfoldersAreCreatedOnDemand) {
 
 TEST(RecordRunFolder, WritesMetricsAndReportFiles) {
   TempDir root;
-  const auto run = RunFolder::create_new(root.path(), "s", kWhen, sequence({1}));
+  auto run = RunFolder::create_new(root.path(), "s", kWhen, sequence({1}));
   run.write_metrics({{"forward speed", 0.31, "m/s", "0.3"}, {"duty factor", 0.5, "1", ""}});
   const auto metrics = nlohmann::json::parse(slurp(run.dir() / "metrics.json"));
   EXPECT_EQ(metrics["forward speed"]["value"], 0.31);
   EXPECT_EQ(metrics["forward speed"]["unit"], "m/s");
   EXPECT_EQ(metrics["forward speed"]["seed"], "0.3");
   EXPECT_FALSE(metrics["duty factor"].contains("seed"));
-  run.write_report({"Tripod on flat ground", "", {{"forward speed", 0.31, "m/s", ""}}, {"figures/q.png"}});
-  const std::string md = slurp(run.dir() / "report.md");
+  Report rep;
+  rep.title = "Tripod on flat ground";
+  rep.facts = {{"gait", "tripod"}};
+  rep.metrics = {{"forward speed", 0.31, "m/s", ""}};
+  rep.figures = {"figures/q.png"};
+  run.write_report(rep);
+  std::string md = slurp(run.dir() / "report.md");
   EXPECT_EQ(md.rfind("# Tripod on flat ground\n", 0), 0u);
   EXPECT_NE(md.find("![q](figures/q.png)"), std::string::npos);
+  // What the manifest knows comes first in the Run list: the scenario and every --set.
+  run.set_fields({{"scenario_file", "scenarios/x.yaml"}, {"overrides", {"a.b=1", "c=2 in"}}});
+  run.write_report(rep);
+  md = slurp(run.dir() / "report.md");
+  EXPECT_NE(md.find("## Run\n\n- scenario: `scenarios/x.yaml`\n- overrides: `--set a.b=1`, `--set c=2 in`\n- gait: tripod\n"), std::string::npos) << md;
   EXPECT_FALSE(fs::exists(run.dir() / "report.md.partial"));
 }

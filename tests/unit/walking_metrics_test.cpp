@@ -2,6 +2,7 @@
 // 7.32 in/s bouncing sinusoidally, joint errors of a known offset and sine, a fall at a known
 // time, NaN and short traces; and the chapter 7 figures written as real PNGs.
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 #include <png.h>
 #include <unistd.h>
 
@@ -12,6 +13,7 @@
 
 #include "common/errors.h"
 #include "analysis/walking_metrics.h"
+#include "analysis/walking_report.h"
 #include "tasks/walking_figures.h"
 #include "test_support.h"
 
@@ -249,18 +251,62 @@ TEST(WalkingMetrics, ContactsAreCountedPerPart) {
   EXPECT_EQ(m["contacts"]["events"][1]["start"], false);
 }
 
-TEST(WalkingMetrics, ReportRowsCarryTheSeedValues) {
-  const auto rows = walking_report_metrics(walking_metrics(synthetic(0.5 + 3 * kPeriod)));
+nlohmann::json metrics_of(const WalkingTrace& tr, const char* mode, const char* gait) {
+  auto m = walking_metrics(tr);
+  m["run"] = {{"mode", mode}, {"gait", gait}};
+  return m;
+}
+
+TEST(WalkingMetrics, ReportRowsCarryTheSeedValuesOfTheSameKindOfRun) {
+  const auto rows = walking_report_metrics(metrics_of(synthetic(0.5 + 3 * kPeriod), "ground", "tripod"));
   const auto j = record::metrics_json(rows);  // throws on duplicate names
   EXPECT_NEAR(j["forward velocity"]["value"].get<double>(), 7.32, 1e-9);
   EXPECT_EQ(j["forward velocity"]["unit"], "in/s");
-  EXPECT_TRUE(j["forward velocity"].contains("seed"));
+  EXPECT_NE(j["forward velocity"]["seed"].get<std::string>().find("7.32"), std::string::npos);
+  EXPECT_EQ(j["forward velocity"]["seed"].get<std::string>().find("6.47"), std::string::npos) << "one gait's number only";
   EXPECT_NEAR(j["body bounce / body height"]["value"].get<double>(), 12.0, 1e-7);
   EXPECT_EQ(j["fell"]["value"], 0.0);
   EXPECT_TRUE(j["fell at"]["value"].is_null());
+  EXPECT_EQ(j["fell at"]["why"], "the robot did not fall");
   EXPECT_NEAR(j["RF.gamma mean |error|"]["value"].get<double>(), kOffset * kDeg, 1e-9);
-  // An empty trace still gives rows, with nulls.
-  EXPECT_TRUE(record::metrics_json(walking_report_metrics(walking_metrics(WalkingTrace{})))["forward velocity"]["value"].is_null());
+  EXPECT_EQ(j["air used at standard conditions"]["unit"], "L");
+  // The Cruse number beside a Cruse run; none beside supported walking (the seed's are ground runs).
+  const auto cruse = record::metrics_json(walking_report_metrics(metrics_of(synthetic(0.5 + 3 * kPeriod), "ground", "cruse")));
+  EXPECT_NE(cruse["forward velocity"]["seed"].get<std::string>().find("6.47"), std::string::npos);
+  const auto supported = record::metrics_json(walking_report_metrics(metrics_of(synthetic(0.5 + 3 * kPeriod), "supported", "tripod")));
+  EXPECT_FALSE(supported["forward velocity"].contains("seed"));
+  EXPECT_FALSE(supported["body bounce / body height"].contains("seed"));
+  // An empty trace still gives rows, with nulls and why.
+  const auto empty = record::metrics_json(walking_report_metrics(metrics_of(WalkingTrace{}, "ground", "tripod")));
+  EXPECT_TRUE(empty["forward velocity"]["value"].is_null());
+  EXPECT_EQ(empty["forward velocity"]["why"], "the trace has no samples");
+}
+
+TEST(WalkingMetrics, AirWalkingLeavesOutBodyMotionAndCruseSaysWhyItHasNoCycles) {
+  auto tr = synthetic(0.5 + 3 * kPeriod);
+  tr.cycle_period = 0;  // the Cruse network: no fixed period
+  const auto j = record::metrics_json(walking_report_metrics(metrics_of(tr, "air", "cruse")));
+  for (const char* gone : {"forward velocity", "forward velocity (SI)", "body bounce / body height", "body bounce peak-to-peak",
+                           "roll range per cycle", "min body height", "fell", "fell at"})
+    EXPECT_FALSE(j.contains(gone)) << gone << " is zero by construction when the body is held";
+  EXPECT_TRUE(j.contains("RF.gamma mean |error|"));
+  EXPECT_TRUE(j["whole cycles used"]["value"].is_null());
+  EXPECT_NE(j["whole cycles used"]["why"].get<std::string>().find("no fixed cycle period"), std::string::npos) << j["whole cycles used"];
+}
+
+TEST(WalkingMetrics, JointErrorsAreOneTableOfJointsByLegs) {
+  const auto m = metrics_of(synthetic(0.5 + 3 * kPeriod), "ground", "tripod");
+  const auto t = walking_joint_error_table(m);
+  ASSERT_EQ(t.header, (std::vector<std::string>{"joint", "RF", "RM", "RR", "LF", "LM", "LR"}));
+  ASSERT_EQ(t.rows.size(), 5u);  // gamma, beta, alpha, cf, ft
+  EXPECT_EQ(t.rows[0][0], "gamma");
+  EXPECT_EQ(t.rows[0][1], fmt::format("{:.2f} / {:.2f}", kOffset * kDeg, kOffset * kDeg));
+  EXPECT_EQ(t.rows[0][3], "-") << "the rear leg has no gamma joint";
+  EXPECT_EQ(t.rows[2][0], "alpha");
+  EXPECT_EQ(t.rows[2][3], "-") << "nor an alpha joint";
+  // The report's rows leave the 48 per-joint rows to the table; metrics.json keeps them.
+  const auto without = walking_report_metrics(m, false), with = walking_report_metrics(m);
+  EXPECT_EQ(with.size() - without.size(), 2 * 24u);
 }
 
 // Width and height of a PNG that libpng decodes completely, and whether it has any pixel near `rgb`.

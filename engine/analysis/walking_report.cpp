@@ -1,0 +1,157 @@
+#include "analysis/walking_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace blaberus::analysis {
+namespace {
+
+using json = nlohmann::json;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+const json* at_path(const json& j, std::initializer_list<const char*> path) {
+  const json* p = &j;
+  for (const char* k : path) {
+    if (!p->is_object() || !p->contains(k)) return nullptr;
+    p = &(*p)[k];
+  }
+  return p;
+}
+
+double value_of(const json& j, std::initializer_list<const char*> path) {
+  const json* p = at_path(j, path);
+  if (!p) return kNaN;
+  if (p->is_boolean()) return p->get<bool>() ? 1.0 : 0.0;
+  return p->is_number() ? p->get<double>() : kNaN;
+}
+
+std::string text_of(const json* p) { return p && p->is_string() ? p->get<std::string>() : std::string{}; }
+
+// The metrics tree says why a value is null next to it: "<leaf>_reason", the section's own
+// "reason", or a named key of the section.
+std::string why_of(const json& m, const char* section, const char* leaf, const char* other = nullptr) {
+  const json* s = at_path(m, {section});
+  if (!s) return fmt::format("the run has no {} section", section);
+  for (const std::string& key : {std::string(leaf) + "_reason", std::string(other ? other : ""), std::string("reason")})
+    if (!key.empty())
+      if (auto t = text_of(at_path(*s, {key.c_str()})); !t.empty()) return t;
+  return {};
+}
+
+record::Metric row(const json& m, std::string name, const char* section, const char* leaf, std::string unit, std::string seed = {},
+                   double scale = 1.0, const char* other_reason = nullptr) {
+  record::Metric r{std::move(name), scale * value_of(m, {section, leaf}), std::move(unit), std::move(seed)};
+  if (std::isnan(r.value)) r.why = why_of(m, section, leaf, other_reason);
+  return r;
+}
+
+bool is_leg_joint_key(const std::string& key) { return key.find('.') != std::string::npos; }
+
+}  // namespace
+
+WalkingRunKind walking_run_kind(const json& m) {
+  return {text_of(at_path(m, {"run", "mode"})), text_of(at_path(m, {"run", "gait"}))};
+}
+
+std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint) {
+  const auto kind = walking_run_kind(m);
+  const bool held = kind.mode == "air";  // the body is fixed in the air: no body motion to report
+  // Chapter 7.3's simulated ground walking, one number per gait; fig. 65's bounce likewise.
+  const bool like_seed = kind.mode == "ground";
+  const std::string speed_seed = !like_seed ? ""
+                                 : kind.gait == "tripod" ? "7.32 (ch. 7.3, tripod on the ground)"
+                                 : kind.gait == "cruse"  ? "6.47 (ch. 7.3, Cruse on the ground)"
+                                                         : "";
+  std::vector<record::Metric> out;
+  if (!held) {
+    out.push_back(row(m, "forward velocity", "forward_velocity", "in_per_s", "in/s", speed_seed));
+    out.push_back(row(m, "forward velocity (SI)", "forward_velocity", "m_per_s", "m/s"));
+  }
+  out.push_back(row(m, "whole cycles used", "window", "cycles", "cycles", "", 1.0, "cycles_reason"));
+  if (!held) {
+    out.push_back(row(m, "body bounce / body height", "body_motion", "fraction_of_body_height", "%",
+                      like_seed ? "12 (fig. 65, ground; cockroach 10)" : "", 100.0));
+    out.push_back(row(m, "body bounce / standing height", "body_motion", "fraction_of_standing_height", "%", "", 100.0));
+    out.push_back(row(m, "body bounce peak-to-peak", "body_motion", "peak_to_peak_in", "in"));
+    for (const char* a : {"roll", "pitch", "yaw"}) {
+      const std::string leaf = std::string(a) + "_mean_cycle_range_deg";
+      out.push_back(row(m, fmt::format("{} range per cycle", a), "body_motion", leaf.c_str(), "deg", "", 1.0, "rotation_reason"));
+    }
+    out.push_back(row(m, "min body height", "stability", "min_body_height_in", "in"));
+    out.push_back(row(m, "max |roll|", "stability", "max_abs_roll_deg", "deg"));
+    out.push_back(row(m, "max |pitch|", "stability", "max_abs_pitch_deg", "deg"));
+    out.push_back(row(m, "fell", "stability", "fell", ""));
+    record::Metric fell_at = row(m, "fell at", "stability", "fell_at_s", "s");
+    if (std::isnan(fell_at.value) && value_of(m, {"stability", "fell"}) == 0.0) fell_at.why = "the robot did not fall";
+    out.push_back(fell_at);
+  }
+  if (per_joint && m.contains("joints"))
+    for (const auto& [name, j] : m["joints"].items()) {
+      for (const auto& [label, leaf] : {std::pair{" mean |error|", "mean_abs_deg"}, std::pair{" max |error|", "max_abs_deg"}}) {
+        record::Metric r{name + label, value_of(j, {leaf}), "deg", ""};
+        if (std::isnan(r.value)) r.why = text_of(at_path(j, {"reason"}));
+        out.push_back(r);
+      }
+    }
+  if (m.contains("feet"))
+    for (const auto& [name, f] : m["feet"].items()) {
+      record::Metric r{name + " mean foot position error", value_of(f, {"mean_norm_in"}), "in", ""};
+      if (std::isnan(r.value)) r.why = text_of(at_path(f, {"reason"}));
+      out.push_back(r);
+    }
+  if (m.contains("contacts") && m["contacts"].contains("counts"))
+    for (const auto& [part, n] : m["contacts"]["counts"].items()) out.push_back({"ground contacts of " + part, n.get<double>(), "", ""});
+  // Standard litres: L at standard conditions (ANR, 20 degC and 100 kPa), said in the name.
+  out.push_back(row(m, "air used at standard conditions", "air", "used_std_litres", "L"));
+  out.push_back(row(m, "air per second at standard conditions", "air", "std_litres_per_s", "L/s"));
+  out.push_back(row(m, "real-time factor", "real_time", "factor", ""));
+  return out;
+}
+
+record::Table walking_joint_error_table(const json& m) {
+  record::Table t;
+  t.title = "Joint tracking error [deg]: mean / max of actual - desired, in absolute value";
+  t.note = "Over the metrics window (after settle, whole cycles where the gait has a period); the same numbers are in "
+           "metrics.json as '<LEG>.<joint> mean |error|' and 'max |error|'.";
+  if (!m.contains("joints") || !m["joints"].is_object()) return t;
+  std::vector<std::string> legs, joints;
+  for (const auto& [key, j] : m["joints"].items()) {
+    if (!is_leg_joint_key(key)) continue;
+    const auto dot = key.find('.');
+    const std::string leg = key.substr(0, dot), joint = key.substr(dot + 1);
+    if (std::find(legs.begin(), legs.end(), leg) == legs.end()) legs.push_back(leg);
+    if (std::find(joints.begin(), joints.end(), joint) == joints.end()) joints.push_back(joint);
+  }
+  // The tree's keys are sorted by name; show the robot's order (front to rear, right then left;
+  // proximal to distal joints), anything else after it.
+  auto order = [](std::vector<std::string>& v, std::vector<std::string> canonical) {
+    std::stable_sort(v.begin(), v.end(), [&](const std::string& a, const std::string& b) {
+      auto rank = [&](const std::string& x) { return std::find(canonical.begin(), canonical.end(), x) - canonical.begin(); };
+      return rank(a) < rank(b);
+    });
+  };
+  order(legs, {"RF", "RM", "RR", "LF", "LM", "LR"});
+  order(joints, {"gamma", "beta", "alpha", "cf", "ft"});
+  t.header.push_back("joint");
+  t.header.insert(t.header.end(), legs.begin(), legs.end());
+  for (const auto& joint : joints) {
+    std::vector<std::string> r{joint};
+    for (const auto& leg : legs) {
+      const json* j = at_path(m, {"joints"});
+      const std::string key = leg + "." + joint;
+      if (!j->contains(key)) {
+        r.push_back("-");  // the rear legs have no gamma joint
+        continue;
+      }
+      const double mean = value_of((*j)[key], {"mean_abs_deg"}), max = value_of((*j)[key], {"max_abs_deg"});
+      r.push_back(std::isnan(mean) ? "n/a" : fmt::format("{:.2f} / {:.2f}", mean, max));
+    }
+    t.rows.push_back(std::move(r));
+  }
+  return t;
+}
+
+}  // namespace blaberus::analysis
