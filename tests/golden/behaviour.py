@@ -77,6 +77,25 @@ METRIC_CHANGES = [
     (r"^metrics\.json\.air per second at standard conditions\.unit$", None, {"std L/s": "L/s"}),
 ]
 
+# Metric leaves a case no longer writes, and why (checked: they must be gone).
+AIR_CASES = ["air_walking_tripod", "air_walking_kinematic", "air_walking_cruse", "single_leg_air"]
+_BODY_MOTION = [r"^metrics\.json\.forward velocity", r"^metrics\.json\.body bounce", r"^metrics\.json\.(roll|pitch|yaw) range per cycle\.",
+                r"^metrics\.json\.min body height\.", r"^metrics\.json\.max \|(roll|pitch)\|\.", r"^metrics\.json\.fell( at)?\."]
+_SEED_TEXT = [r"^metrics\.json\.forward velocity\.seed$", r"^metrics\.json\.body bounce / body height\.seed$"]
+METRICS_DROPPED = {
+    **{case: {"reason": "issue 13: air walking holds the body, so body motion is left out of its metrics (it was zero by construction)",
+              "metrics": _BODY_MOTION} for case in AIR_CASES},
+    **{case: {"reason": "issue 13: the seed's speed and bounce are simulated ground walking, not shown beside this mode",
+              "metrics": _SEED_TEXT} for case in ["supported_walking", "standing"]},
+}
+# Issue 13: the seed's number beside ground walking names one gait and says it is ground walking.
+SEED_TEXT_NOW = {
+    "tripod": {"forward velocity": "7.32 (ch. 7.3, tripod on the ground)", "body bounce / body height": "12 (fig. 65, ground; cockroach 10)"},
+    "cruse": {"forward velocity": "6.47 (ch. 7.3, Cruse on the ground)", "body bounce / body height": "12 (fig. 65, ground; cockroach 10)"},
+}
+GROUND_CASES = {"ground_walking_tripod": "tripod", "ground_walking_cruse": "cruse", "step_obstacle": "tripod",
+                "ground_walking_spring_damper": "tripod"}
+
 # Columns a case no longer records, and why (checked: they must be gone, not silently kept).
 DROPPED = {
     "air_walking_kinematic": {
@@ -240,8 +259,16 @@ def check(cli, golden_path):
     finally:
         shutil.rmtree(out, ignore_errors=True)
     problems = []
+    dropped_metrics = METRICS_DROPPED.get(golden["case"], {}).get("metrics", [])
     for old_key, want in golden["metrics"].items():
         key, want = changed_metric(old_key, want)
+        if any(re.search(p, old_key) for p in dropped_metrics):
+            if key in metrics:
+                problems.append(f"metric {key}: written, though the case drops it ({METRICS_DROPPED[golden['case']]['reason']})")
+            continue
+        gait = GROUND_CASES.get(golden["case"])
+        if gait and any(re.search(p, old_key) for p in _SEED_TEXT):
+            want = SEED_TEXT_NOW[gait][old_key[len("metrics.json."):-len(".seed")]]
         if key not in metrics:
             problems.append(f"metric {key}: missing (was {want!r})")
         elif not close(want, metrics[key]):
