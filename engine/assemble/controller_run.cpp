@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 
@@ -119,10 +121,15 @@ seam::RunResult ControllerRun::run(const RunControl& control) {
     set_signals(v.sensors);
     registry_.sample(v.step, v.time.seconds);
     if (control.progress) control.progress->update(control.progress_label, static_cast<std::size_t>(v.time.seconds * 1e3),
-                                                   static_cast<std::size_t>(control.duration * 1e3));
+                                                   static_cast<std::size_t>(control.duration * 1e3), "ms simulated");
   };
   const seam::RunResult result = loop.run(ro, [this](const seam::Sensors& s, seam::Commands& c) { (*controller_)(s, c); }, observe);
-  if (control.progress) control.progress->finish();
+  if (control.progress) {
+    // The last logged tick is before the end; the closing line shows where the run stopped.
+    control.progress->update(control.progress_label, static_cast<std::size_t>(std::max(0.0, plant.clock().seconds(result.end - result.start)) * 1e3),
+                             static_cast<std::size_t>(control.duration * 1e3), "ms simulated");
+    control.progress->finish();
+  }
   plant.on_fault({});
   registry_.close();
   if (folder_) {

@@ -25,7 +25,8 @@ struct RunArgs {
   std::string out;
   std::string output_root = "output";
   std::vector<std::string> sets;
-  bool quiet = false;
+  bool quiet = false;          // nothing on success, no progress
+  double progress_every = 5;   // seconds between progress lines when stderr is not a terminal
 };
 std::filesystem::path run_scenario(const RunArgs& args);
 void add_render_command(CLI::App& app);   // render a pose or a run moment

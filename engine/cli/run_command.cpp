@@ -39,7 +39,7 @@ std::filesystem::path run_scenario(const RunArgs& a) {
   if (!a.quiet) fmt::print("run {}: {}\n", loaded.scenario.name, run.dir().string());
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  Progress progress;
+  Progress progress(a.quiet ? Progress::Mode::Off : Progress::Mode::Auto, std::chrono::duration<double>(a.progress_every));
   tasks::TaskContext ctx{loaded, model, run, progress, g_stop};
   try {
     const bool finished = tasks::run_task(ctx);
@@ -67,7 +67,11 @@ void add_run_command(CLI::App& app) {
   c->add_option("--out", args->out, "write the run into exactly this folder (created; refused if not empty)");
   c->add_option("--output-root", args->output_root, "where new run folders are made")->capture_default_str();
   c->add_option("--set", args->sets, "override a key: --set key.path=value (repeatable)");
-  c->add_flag("--quiet", args->quiet, "print nothing on success");
+  c->add_flag("--quiet", args->quiet, "print nothing on success (and no progress)");
+  c->add_option("--progress-every", args->progress_every,
+                "seconds between progress lines when stderr is not a terminal (a log, a batch job)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 86400.0));
   c->callback([args] { run_scenario(*args); });
 }
 
