@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -68,6 +69,12 @@ void save_page(const detail::Page& page, const std::filesystem::path& stem, Form
   if (!(page.font_scale >= 0.1 && page.font_scale <= 10.0))
     throw InputError(fmt::format("figure font scale {} is outside 0.1..10", page.font_scale));
   detail::validate(page);  // every input error before any output
+  // BLABERUS_FIGURE_AUDIT=FILE: one JSON line per figure with its layout (tests/cli/figure_audit.sh).
+  if (const char* audit = std::getenv("BLABERUS_FIGURE_AUDIT"); audit && *audit) {
+    nlohmann::json line = detail::describe_page(page);
+    line["stem"] = stem.string();
+    std::ofstream(audit, std::ios::app) << line.dump() << "\n";
+  }
 
   using detail::FileKind;
   for (FileKind kind : {FileKind::png, FileKind::svg, FileKind::pdf}) {

@@ -32,13 +32,20 @@ struct Figure {
   std::vector<Series> series;
   bool equal_aspect = false;  // one data unit is as long on x as on y (paths, maps)
   std::optional<std::pair<double, double>> xlim, ylim;  // low < high; default: data + 3%
-  bool legend = true;  // placed in the corner that hides the least data
+  bool legend = true;
+  // Outside: right of the plot area, top-aligned, so it never covers data (the default).
+  // Inside: in the corner of the plot area that hides the least data.
+  enum class LegendPlace { Outside, Inside };
+  LegendPlace legend_place = LegendPlace::Outside;
+  // Named y ticks instead of numbers (rows of a footfall diagram: {6, "RF"}, ..., {1, "LR"}).
+  std::vector<std::pair<double, std::string>> ytick_labels;
   int width_px = 1000, height_px = 750;
   double font_scale = 1.0;  // text size relative to the default for this size
 };
 
 // Panels stacked top to bottom on one page, e.g. x, y and z error against time. Each
-// panel's width_px, height_px and font_scale are ignored in favour of the page's.
+// panel's width_px, height_px and font_scale are ignored in favour of the page's. When every
+// panel's legend lists the same labels, the page shows that legend once, beside the first panel.
 struct MultiFigure {
   std::string title;  // over the whole page
   std::vector<Figure> panels;

@@ -92,6 +92,7 @@ struct Panel {
   Range x, y;
   bool x_fixed = false, y_fixed = false;
   bool x_numbers = true;  // tick numbers and x label under this panel
+  bool legend = false;    // this panel draws a legend (a shared one: the first panel only)
   Ticks xt, yt;
   double top = 0, bottom = 0;           // decorations above / below the plot area
   double x0 = 0, y0 = 0, w = 1, h = 1;  // plot area from the page's bottom left
@@ -110,6 +111,50 @@ double widest(const Ticks& t, double em) {
 std::string exponent_label(int e) { return "×10#u" + typeset(std::to_string(e)) + "#d"; }
 
 constexpr double kPad = 0.03;  // data ranges get 3% of their span on each side
+
+std::vector<std::string> legend_labels(const Figure& f) {
+  std::vector<std::string> out;
+  if (!f.legend) return out;
+  for (const auto& s : f.series)
+    if (!s.label.empty()) out.push_back(s.label);
+  return out;
+}
+
+// Width and height of a figure's legend box in mm (0 x 0 without one).
+std::pair<double, double> legend_size(const Figure& f, const Style& st) {
+  const auto labels = legend_labels(f);
+  if (labels.empty()) return {0.0, 0.0};
+  const double em = st.em * kLegendScale;
+  const double pad = 0.55 * em, row = 1.45 * em, sample = 2.2 * em, gap = 0.6 * em;
+  double text_w = 0.0;
+  for (const auto& l : labels) text_w = std::max(text_w, text_width_em(valid_utf8(l)) * em);
+  return {2 * pad + sample + gap + text_w, 2 * pad + row * static_cast<double>(labels.size())};
+}
+
+// Numbered y ticks: the target count, raised until at least three fall inside the range (a
+// nice step can leave only two on a short stacked panel).
+Ticks y_ticks(const Range& r, int target) {
+  Ticks t = make_ticks(r, target);
+  for (int n = target + 1; t.at.size() < 3 && n <= 12; ++n) t = make_ticks(r, n);
+  return t;
+}
+
+// Named ticks replace the numbers (footfall rows); the grid keeps to them.
+Ticks named_ticks(const Figure& f) {
+  Ticks t;
+  t.minor = 1;
+  double step = 0.0;
+  for (std::size_t i = 0; i < f.ytick_labels.size(); ++i) {
+    t.at.push_back(f.ytick_labels[i].first);
+    t.labels.push_back(f.ytick_labels[i].second);
+    if (i > 0) {
+      const double d = std::abs(f.ytick_labels[i].first - f.ytick_labels[i - 1].first);
+      if (d > 0 && (step == 0.0 || d < step)) step = d;
+    }
+  }
+  t.step = step > 0 ? step : 1.0;
+  return t;
+}
 
 std::vector<Panel> layout(const Page& page, const Style& st, double& ylabel_mm) {
   const double page_w = page.width_px * st.px, page_h = page.height_px * st.px;
@@ -133,8 +178,14 @@ std::vector<Panel> layout(const Page& page, const Style& st, double& ylabel_mm) 
     p.x_fixed = page.share_x || f->xlim.has_value();
     p.y_fixed = f->ylim.has_value();
     p.x_numbers = !page.share_x || f == page.panels.back();
+    p.legend = !legend_labels(*f).empty();
     panels.push_back(p);
   }
+  // The same legend on every panel is said once, beside the first.
+  bool same = panels.size() > 1;
+  for (const Panel& p : panels) same = same && legend_labels(*p.fig) == legend_labels(*panels.front().fig);
+  if (same)
+    for (std::size_t i = 1; i < panels.size(); ++i) panels[i].legend = false;
   // Vertical: decorations first, the rest shared equally by the plot areas. The y ticks
   // depend on the height and a power-of-ten label needs room on top, so settle that twice.
   const double title_band = page.title.empty() ? 0.0 : 2.1 * kTitleScale * em;
@@ -151,7 +202,9 @@ std::vector<Panel> layout(const Page& page, const Style& st, double& ylabel_mm) 
       decorations += p.top + p.bottom;
     }
     area_h = std::max(1.0, (page_h - decorations) / static_cast<double>(panels.size()));
-    for (Panel& p : panels) p.yt = make_ticks(p.y, tick_target(area_h, 4.2, st));
+    // About one labelled y tick per 3 em: at least three on a short stacked panel.
+    for (Panel& p : panels)
+      p.yt = p.fig->ytick_labels.empty() ? y_ticks(p.y, tick_target(area_h, 3.0, st)) : named_ticks(*p.fig);
   }
   // Horizontal: the left margin fits the widest y numbers of any panel, so axes line up.
   bool any_ylabel = false;
@@ -163,6 +216,10 @@ std::vector<Panel> layout(const Page& page, const Style& st, double& ylabel_mm) 
   const double left = 0.5 * em + (any_ylabel ? 1.6 * em : 0.0) + numbers_w + gap;
   ylabel_mm = left - 1.0 * em;
   double right = 0.8 * em;
+  // A legend outside sits right of the plot areas, in a column as wide as the widest.
+  for (const Panel& p : panels)
+    if (p.legend && p.fig->legend_place == Figure::LegendPlace::Outside)
+      right = std::max(right, legend_size(*p.fig, st).first + 1.4 * em);
   for (int pass = 0; pass < 2; ++pass) {
     for (Panel& p : panels) {
       p.xt = make_ticks(p.x, tick_target(page_w - left - right, 7.0, st));
@@ -179,7 +236,7 @@ std::vector<Panel> layout(const Page& page, const Style& st, double& ylabel_mm) 
     if (p.fig->equal_aspect) {
       fit_equal_aspect(p.x, p.y, p.x_fixed, p.y_fixed, p.w, p.h);
       p.xt = make_ticks(p.x, tick_target(p.w, 7.0, st));
-      p.yt = make_ticks(p.y, tick_target(p.h, 4.2, st));
+      if (p.fig->ytick_labels.empty()) p.yt = y_ticks(p.y, tick_target(p.h, 3.0, st));
     }
     p.x0 = left + 0.5 * (area_w - p.w);  // an area shrunk for equal aspect stays centred
     p.y0 = cursor - area_h + 0.5 * (area_h - p.h);
@@ -243,28 +300,35 @@ void draw_series(plstream& pl, const Series& s, std::size_t index, const Box& bo
 
 // The legend, drawn with the window set to mm inside the plot area.
 void draw_legend(plstream& pl, const Panel& p, const std::vector<std::vector<Point>>& shapes,
-                 const Style& st) {
+                 const Page& page, const Style& st) {
   const Figure& f = *p.fig;
   std::vector<std::size_t> entries;
   for (std::size_t i = 0; i < f.series.size(); ++i)
     if (!f.series[i].label.empty()) entries.push_back(i);
-  if (!f.legend || entries.empty()) return;
+  if (!p.legend || entries.empty()) return;
 
   const double em = st.em * kLegendScale;
   const double pad = 0.55 * em, row = 1.45 * em, sample = 2.2 * em, gap = 0.6 * em;
-  double text_w = 0.0;
-  for (auto i : entries)
-    text_w = std::max(text_w, text_width_em(valid_utf8(f.series[i].label)) * em);
-  const double lw = 2 * pad + sample + gap + text_w;
-  const double lh = 2 * pad + row * static_cast<double>(entries.size());
+  const auto [lw, lh] = legend_size(f, st);
   const double inset = 0.6 * st.em;
-  const Corner c = pick_legend_corner(shapes, {p.x, p.y}, (lw + inset) / p.w, (lh + inset) / p.h);
-  const bool right = c == Corner::TopRight || c == Corner::BottomRight;
-  const bool top = c == Corner::TopRight || c == Corner::TopLeft;
-  const double x0 = right ? p.w - inset - lw : inset;
-  const double y0 = top ? p.h - inset - lh : inset;
-
-  pl.wind(0.0, p.w, 0.0, p.h);
+  double x0 = 0, y0 = 0;
+  if (f.legend_place == Figure::LegendPlace::Outside) {
+    // A window in mm from the plot area's right edge to the page's, down to the page bottom,
+    // so a shared legend taller than its panel runs on beside the next ones.
+    const double page_w = page.width_px * st.px, page_h = page.height_px * st.px;
+    const double left = p.x0 + p.w, top = p.y0 + p.h;
+    pl.vpor(left / page_w, 1.0, 0.0, top / page_h);
+    pl.wind(0.0, page_w - left, 0.0, top);
+    x0 = inset;
+    y0 = top - lh;
+  } else {
+    const Corner c = pick_legend_corner(shapes, {p.x, p.y}, (lw + inset) / p.w, (lh + inset) / p.h);
+    const bool right = c == Corner::TopRight || c == Corner::BottomRight;
+    const bool top = c == Corner::TopRight || c == Corner::TopLeft;
+    x0 = right ? p.w - inset - lw : inset;
+    y0 = top ? p.h - inset - lh : inset;
+    pl.wind(0.0, p.w, 0.0, p.h);
+  }
   std::array<PLFLT, 5> bx = {x0, x0 + lw, x0 + lw, x0, x0};
   std::array<PLFLT, 5> by = {y0, y0, y0 + lh, y0 + lh, y0};
   pl.col0(kBackground);
@@ -308,8 +372,7 @@ void draw_panel(plstream& pl, const Panel& p, double ylabel_mm, const Page& page
   pl.width(st.grid_w_px);
   pl.box("g", p.xt.step, 0, "g", p.yt.step, 0);
 
-  const bool legend = f.legend && std::any_of(f.series.begin(), f.series.end(),
-                                              [](const Series& s) { return !s.label.empty(); });
+  const bool legend = p.legend && f.legend_place == Figure::LegendPlace::Inside;  // needs the drawn shapes
   std::vector<std::vector<Point>> shapes;
   for (std::size_t i = 0; i < f.series.size(); ++i)
     draw_series(pl, f.series[i], i, {p.x, p.y}, p.x.span() / p.w, p.y.span() / p.h, st,
@@ -343,7 +406,7 @@ void draw_panel(plstream& pl, const Panel& p, double ylabel_mm, const Page& page
   if (!f.title.empty())
     edge_text(pl, "t", 0.5 * em + 0.5 * kTitleScale * em, 0.5, 0.5, literal(f.title), kTitleScale,
               st);
-  if (legend) draw_legend(pl, p, shapes, st);
+  if (p.legend) draw_legend(pl, p, shapes, page, st);
 }
 
 }  // namespace
@@ -388,6 +451,39 @@ void draw_page(plstream& pl, const Page& page) {
     pl.schr(0.0, 1.0);
   }
   for (const Panel& p : panels) draw_panel(pl, p, ylabel_mm, page, st);
+}
+
+nlohmann::json describe_page(const Page& page) {
+  const Style st = style_for(page);
+  double ylabel_mm = 0.0;
+  const std::vector<Panel> panels = layout(page, st, ylabel_mm);
+  nlohmann::json j;
+  j["title"] = page.title;
+  j["width_px"] = page.width_px;
+  j["height_px"] = page.height_px;
+  j["tick_label_pt"] = kNumScale * st.em / kMmPerPx;  // the cairo devices: 1 px = 1 pt
+  j["panels"] = nlohmann::json::array();
+  for (const Panel& p : panels) {
+    const Figure& f = *p.fig;
+    nlohmann::json q{{"title", f.title},
+                     {"xlabel", p.x_numbers ? f.xlabel : std::string{}},
+                     {"x_numbers", p.x_numbers},
+                     {"ylabel", f.ylabel},
+                     {"named_yticks", !f.ytick_labels.empty()},
+                     {"xticks", p.xt.at.size()},
+                     {"yticks", p.yt.at.size()},
+                     {"plot_mm", {p.x0, p.y0, p.w, p.h}},
+                     {"legend", nullptr}};
+    if (p.legend) {
+      const auto [lw, lh] = legend_size(f, st);
+      if (f.legend_place == Figure::LegendPlace::Outside)
+        q["legend"] = {{"place", "outside"}, {"box_mm", {p.x0 + p.w + 0.6 * st.em, p.y0 + p.h - lh, lw, lh}}};
+      else
+        q["legend"] = {{"place", "inside"}};
+    }
+    j["panels"].push_back(q);
+  }
+  return j;
 }
 
 }  // namespace blaberus::plot::detail

@@ -1,6 +1,7 @@
 #pragma once
 // Layout and drawing of one page of stacked panels on an initialised PLplot stream.
 // Internal to plot/: figure.cpp wraps it with validation and file output.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -26,5 +27,10 @@ void set_colours(plstream& pl);
 
 // Draws the page. `page` must have passed validate().
 void draw_page(plstream& pl, const Page& page);
+
+// The page's layout as drawn, for checking figures without reading pixels: per panel its
+// labels, plot area and legend box (page mm from the bottom left), tick counts; the tick
+// label size in points. `page` must have passed validate().
+nlohmann::json describe_page(const Page& page);
 
 }  // namespace blaberus::plot::detail

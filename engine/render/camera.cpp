@@ -76,6 +76,22 @@ void fit(Camera& c, const Eigen::AlignedBox3d& box, double aspect, double margin
   c.half_height = margin * std::max({hy, hx / aspect, 1e-3});
 }
 
+// Side-on views (front, side) of a robot wider than tall leave the height slack; centring
+// the box left a band of empty ground under the feet as tall as the sky above. Put the box's
+// bottom near the lower edge instead, so the robot stands low in the picture on a thin strip
+// of ground.
+void stand_low(Camera& c, const Eigen::AlignedBox3d& box) {
+  const Eigen::Matrix4d v = c.view();
+  double ymin = 0;
+  for (int i = 0; i < 8; ++i)
+    ymin = std::min(ymin, (v * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)).homogeneous()).y());
+  const double want = -0.86 * c.half_height;
+  if (ymin <= want) return;
+  const Eigen::Vector3d up = c.up.normalized();
+  c.target += up * (ymin - want);
+  c.eye += up * (ymin - want);
+}
+
 }  // namespace
 
 Camera preset_camera(ViewPreset v, const Eigen::AlignedBox3d& box, double aspect, double margin) {
@@ -92,6 +108,7 @@ Camera preset_camera(ViewPreset v, const Eigen::AlignedBox3d& box, double aspect
     case ViewPreset::Front: c.eye = Eigen::Vector3d(1, 0, 0); break;
   }
   fit(c, box, aspect, margin);
+  if (v == ViewPreset::Front || v == ViewPreset::Side) stand_low(c, box);
   return c;
 }
 

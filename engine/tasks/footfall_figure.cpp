@@ -22,15 +22,15 @@ plot::Series bars(const TimeSpans& spans, double row, double width, int colour, 
 plot::Figure footfall_figure(const std::vector<std::string>& legs, const std::vector<TimeSpans>& swing,
                              const std::vector<TimeSpans>& off_ground) {
   const int n = static_cast<int>(legs.size());
-  std::string order;
-  for (const auto& l : legs) order += (order.empty() ? "" : " ") + l;
   plot::Figure f;
-  // The row order is in the y label too, so the longer title of the measured version drops it.
-  f.title = off_ground.empty() ? "Footfall pattern: bars are swing (rows from the top: " + order + ")"
-                               : "Footfall: thick bars = commanded swing, thin = foot off the ground";
-  f.xlabel = "t [s]";
-  f.ylabel = n > 0 ? "leg row (" + std::to_string(n) + " = " + legs.front() + " ... 1 = " + legs.back() + ")" : "leg row";
+  // Rows named by leg, top to bottom, as the seed's figures 33 and 37 do; the names make a
+  // legend of the same colours redundant.
+  f.title = off_ground.empty() ? "Footfall pattern: bars are swing" : "Footfall: thick bars = commanded swing, thin = foot off the ground";
+  f.xlabel = "time [s]";
+  f.ylabel = "leg";
   f.ylim = std::pair{0.3, n + 0.7};
+  f.legend = false;
+  for (int l = 0; l < n; ++l) f.ytick_labels.emplace_back(n - l, legs[static_cast<std::size_t>(l)]);
   f.height_px = 500;
   for (int l = 0; l < n; ++l) {
     const auto i = static_cast<std::size_t>(l);

@@ -128,7 +128,7 @@ plot::MultiFigure foot_paths(const model::Model& model, const GaitRun& r) {
 plot::Figure pep_traces(const model::Model& model, const GaitRun& r) {
   plot::Figure f;
   f.title = "PEP targets (nominal PEP shifted by the summed influences, clamped)";
-  f.xlabel = "t [s]";
+  f.xlabel = "time [s]";
   f.ylabel = "PEP target x [in]";
   for (std::size_t l = 0; l < model.legs.size(); ++l) {
     plot::Series s;

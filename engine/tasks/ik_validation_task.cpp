@@ -105,7 +105,7 @@ std::vector<std::filesystem::path> write_figures(TaskContext& ctx, const std::st
   err.share_x = true;
   for (int a = 0; a < 3; ++a) {
     plot::Figure f;
-    f.xlabel = "t [s]";
+    f.xlabel = "time [s]";
     f.ylabel = fmt::format("{} error [in]", "xyz"[a]);
     for (std::size_t m = 0; m < runs.size(); ++m) {
       plot::Series s;

@@ -52,7 +52,7 @@ plot::MultiFigure joint_angles(const WalkingTrace& tr, const std::string& leg, i
     if (tr.q[j].size() != tr.t.size() || tr.q_des[j].size() != tr.t.size()) continue;
     const std::string& name = j < tr.joint_names.size() ? tr.joint_names[j] : leg;
     plot::Figure f;
-    f.xlabel = "t [s]";
+    f.xlabel = "time [s]";
     f.ylabel = name.substr(name.find('.') + 1) + " [deg]";
     f.series.push_back(line("desired", tr.t, scaled(tr.q_des[j], kDeg), kRed));
     f.series.push_back(line("actual", tr.t, scaled(tr.q[j], kDeg), kBlue));
