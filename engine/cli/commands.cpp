@@ -14,6 +14,7 @@ void register_commands(CLI::App& app) {
   add_scenario_commands(app);
   add_plot_command(app);
   add_signals_command(app);
+  add_sheet_command(app);
   add_ik_command(app);
   add_render_command(app);
   add_meshes_command(app);

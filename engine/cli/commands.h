@@ -17,6 +17,7 @@ void add_scenario_commands(CLI::App& app);  // validate, resolve, schema
 void add_run_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_signals_command(CLI::App& app);  // list a run's signals
+void add_sheet_command(CLI::App& app);    // contact sheet of PNGs
 void add_ik_command(CLI::App& app);  // ik solve, ik train
 
 // `blaberus run` as a function (ik train runs its scenario the same way); returns the run folder.

@@ -72,6 +72,28 @@ Image downsample(const Image& img, int n) {
   return out;
 }
 
+Image fit_into(const Image& img, int w, int h) {
+  Image out(w, h);
+  if (img.width <= 0 || img.height <= 0) return out;
+  const double k = std::min(static_cast<double>(w) / img.width, static_cast<double>(h) / img.height);
+  const int sw = std::max(1, static_cast<int>(img.width * k)), sh = std::max(1, static_cast<int>(img.height * k));
+  const int ox = (w - sw) / 2, oy = (h - sh) / 2;
+  for (int y = 0; y < sh; ++y)
+    for (int x = 0; x < sw; ++x) {
+      // The source pixels this one covers: their mean (a box filter, so thin lines stay visible).
+      const int x0 = static_cast<int>(x / k), x1 = std::max(x0 + 1, std::min(img.width, static_cast<int>((x + 1) / k)));
+      const int y0 = static_cast<int>(y / k), y1 = std::max(y0 + 1, std::min(img.height, static_cast<int>((y + 1) / k)));
+      long sum[4] = {0, 0, 0, 0};
+      for (int yy = y0; yy < y1 && yy < img.height; ++yy)
+        for (int xx = x0; xx < x1 && xx < img.width; ++xx)
+          for (int c = 0; c < 4; ++c) sum[c] += img.at(xx, yy)[c];
+      const long n = std::max(1L, static_cast<long>(std::min(y1, img.height) - y0) * (std::min(x1, img.width) - x0));
+      std::uint8_t* o = out.at(ox + x, oy + y);
+      for (int c = 0; c < 4; ++c) o[c] = static_cast<std::uint8_t>((sum[c] + n / 2) / n);
+    }
+  return out;
+}
+
 void draw_text(Image& img, const std::string& text, double x, double y, double size_px, Rgb colour) {
   // cairo draws on premultiplied ARGB32 (BGRA bytes on little-endian); the frames are opaque.
   const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, img.width);

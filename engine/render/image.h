@@ -30,6 +30,9 @@ Image read_png(const std::filesystem::path& file);                     // InputE
 // Averages each n x n block (supersampling anti-aliasing). width and height must divide by n.
 Image downsample(const Image& img, int n);
 
+// The image scaled to fit inside w x h (aspect kept, area-averaged), centred on white.
+Image fit_into(const Image& img, int w, int h);
+
 // Text in the image's top-left corner (or at x, y: the baseline's left end), DejaVu Sans.
 void draw_text(Image& img, const std::string& text, double x, double y, double size_px, Rgb colour = {20, 20, 20});
 

@@ -5,7 +5,9 @@ every axis labelled with its unit in brackets (named rows, like a footfall diagr
 none), one unit per axis, no legend inside a plot area or over another panel's, tick labels at
 least 8 pt at the default size, at least three labelled ticks on a numbered y axis.
 
-  figure_audit.py BLABERUS_BINARY SOURCE_ROOT
+  figure_audit.py BLABERUS_BINARY SOURCE_ROOT [--sheet FILE]
+
+With --sheet, `blaberus sheet` puts every figure drawn on one contact sheet (the README's).
 """
 import glob
 import json
@@ -17,6 +19,7 @@ import sys
 import tempfile
 
 exe, root = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+sheet = os.path.abspath(sys.argv[4]) if len(sys.argv) > 4 and sys.argv[3] == "--sheet" else None
 WALK = ["walking.duration=1.2s", "walking.settle=0.6s", "render.at=[]"]
 WS = ["workspace.samples_per_joint=5"]
 TRAIN = ["ik_train.max_iterations=10", "ik_train.restarts=1", "ik_train.box.spacing=1in"]
@@ -57,6 +60,13 @@ try:
     if r.returncode != 0:
         problems.append(f"plot exited {r.returncode}: {r.stderr}")
     figures = [json.loads(l) for l in open(audit)] if os.path.exists(audit) else []
+    if sheet:
+        pngs = [f["stem"] + ".png" for f in figures if os.path.exists(f["stem"] + ".png")]
+        r = subprocess.run([exe, "sheet", *pngs, "-o", sheet, "--columns", "6", "--cell-width", "260",
+                            "--cell-height", "195", "--relative-to", work],
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            problems.append(f"sheet exited {r.returncode}: {r.stderr[-800:]}")
 finally:
     shutil.rmtree(work, ignore_errors=True)
 
