@@ -22,6 +22,9 @@ foreach(script ${cli_tests})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:blaberus> ${PROJECT_SOURCE_DIR})
 endforeach()
+# The longest (every README example, every shipped figure: minutes under the sanitizers) start
+# first, so they run beside the rest instead of after it.
+set_tests_properties(cli.readme_examples cli.figure_audit PROPERTIES COST 10000 LABELS heavy)
 
 # The seam and the controllers link without Bullet: this executable is built from blaberus_control
 # alone (with the seam, pneumatics, gait, IK, model and DSL libraries it depends on) and drives

@@ -258,20 +258,26 @@ TEST(Render, PngRoundTrip) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Camera, PresetsLookAtTheBoxCentre) {
+// Iso and top views centre the box; the side-on views (front, side) of a box wider than tall
+// stand it low, its bottom 7 % above the lower edge, instead of over a band of empty ground.
+TEST(Camera, PresetsFrameTheBox) {
   Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -0.5, 0), Eigen::Vector3d(1, 0.5, 0.4));
   for (auto v : {render::ViewPreset::Iso, render::ViewPreset::Side, render::ViewPreset::Top, render::ViewPreset::Front}) {
     const auto c = render::preset_camera(v, box, 4.0 / 3.0);
     const Eigen::Vector2d p = c.project(box.center(), 400, 300);
     EXPECT_NEAR(p.x(), 200, 1e-6);
-    EXPECT_NEAR(p.y(), 150, 1e-6);
+    const bool side_on = v == render::ViewPreset::Side || v == render::ViewPreset::Front;
+    double lowest = 0;
     for (int i = 0; i < 8; ++i) {
       const Eigen::Vector2d q = c.project(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)), 400, 300);
       EXPECT_GE(q.x(), 0);
       EXPECT_LE(q.x(), 400);
       EXPECT_GE(q.y(), 0);
       EXPECT_LE(q.y(), 300);
+      lowest = std::max(lowest, q.y());
     }
+    if (side_on) EXPECT_NEAR(lowest, 0.5 * (1 + 0.86) * 300, 1e-6) << "the box stands low";
+    else EXPECT_NEAR(p.y(), 150, 1e-6);
   }
   // Side view: forward (+x) is to the right, up is up.
   const auto s = render::preset_camera(render::ViewPreset::Side, box, 1.0);
