@@ -3,12 +3,7 @@
 # example on a run of a shipped scenario; one panel per unit, never two units on one axis; angles
 # in degrees and pressures in kPa by default, --unit to choose; the scenario's name in the title;
 # --title, --size, --dpi.
-set -euo pipefail
-exe="$1"
-root="$2"
-cd "$root"
-tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/lib/preamble.bash" "$@"
 png_size() { python3 -c 'import struct,sys; d=open(sys.argv[1],"rb").read(24); assert d[:8]==b"\x89PNG\r\n\x1a\n", "not a PNG"; print(*struct.unpack(">II", d[16:24]))' "$1"; }
 desc() { python3 -c 'import re,sys; s=open(sys.argv[1]).read(); print(re.search(r"<title>(.*?)</title>\s*<desc>(.*?)</desc>", s, re.S).group(1)); print(re.search(r"<desc>(.*?)</desc>", s, re.S).group(1))' "$1"; }
 

@@ -2,12 +2,7 @@
 # Progress: with stderr in a log (not a terminal) a run prints a plain line every
 # --progress-every seconds with done/total, elapsed time and ETA, and a closing line; on a
 # terminal (script(1) gives one) a bar redrawn in place with the same counts; --quiet, nothing.
-set -euo pipefail
-exe="$1"
-root="$2"
-cd "$root"
-tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/lib/preamble.bash" "$@"
 run=(run scenarios/air_walking_tripod.yaml --set walking.duration=8s --set walking.settle=1s --set 'render.at=[]')
 
 "$exe" "${run[@]}" --out "$tmp/log" --progress-every 0.05 >"$tmp/out.txt" 2>"$tmp/err.txt"

@@ -3,12 +3,7 @@
 # commanded speed), gives every n/a its reason, puts the seed's numbers only beside the same kind
 # of run, leaves body motion out of air walking, and shows joint errors as one joints x legs
 # table; a left leg's stance slice is the mirror of the right one's.
-set -euo pipefail
-exe="$1"
-root="$2"
-cd "$root"
-tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/lib/preamble.bash" "$@"
 has() { grep -qF -- "$2" "$1" || fail "$(basename "$(dirname "$1")")/$(basename "$1") lacks '$2':
 $(cat "$1")"; }
 lacks() { if grep -qF -- "$2" "$1"; then fail "$(basename "$(dirname "$1")")/$(basename "$1") should not have '$2'"; fi; }

@@ -2,12 +2,7 @@
 # `blaberus signals RUN [PATTERN]` lists what runs of shipped scenarios recorded, with units and
 # rates; a pattern that matches nothing is exit 2 with near patterns that do match, in `signals`
 # and in `plot` alike; air is in litres at standard conditions (L), not a made-up unit.
-set -euo pipefail
-exe="$1"
-root="$2"
-cd "$root"
-tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/lib/preamble.bash" "$@"
 
 "$exe" run scenarios/gait_tripod.yaml --set gait.duration=1.2s --out "$tmp/gait" --quiet
 all="$("$exe" signals "$tmp/gait")"

@@ -2,12 +2,7 @@
 # SIGTERM (what Slurm, CI and `timeout` send) stops a run like Ctrl-C: the manifest says
 # interrupted, every file is closed (no .partial left), the report is written, the exit code is
 # not 0.
-set -euo pipefail
-exe="$1"
-root="$2"
-cd "$root"
-tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/lib/preamble.bash" "$@"
 "$exe" run scenarios/ground_walking_tripod.yaml --set walking.duration=600s --set 'render.at=[]' --out "$tmp/run" --quiet \
   2>"$tmp/stderr" &
 pid=$!
