@@ -137,16 +137,16 @@ record::Table walking_joint_error_table(const json& m) {
   order(joints, {"gamma", "beta", "alpha", "cf", "ft"});
   t.header.push_back("joint");
   t.header.insert(t.header.end(), legs.begin(), legs.end());
+  const json& all = m["joints"];
   for (const auto& joint : joints) {
     std::vector<std::string> r{joint};
     for (const auto& leg : legs) {
-      const json* j = at_path(m, {"joints"});
       const std::string key = leg + "." + joint;
-      if (!j->contains(key)) {
+      if (!all.contains(key)) {
         r.push_back("-");  // the rear legs have no gamma joint
         continue;
       }
-      const double mean = value_of((*j)[key], {"mean_abs_deg"}), max = value_of((*j)[key], {"max_abs_deg"});
+      const double mean = value_of(all[key], {"mean_abs_deg"}), max = value_of(all[key], {"max_abs_deg"});
       r.push_back(std::isnan(mean) ? "n/a" : fmt::format("{:.2f} / {:.2f}", mean, max));
     }
     t.rows.push_back(std::move(r));

@@ -8,7 +8,9 @@
 
 namespace blaberus::cli {
 
-std::string shipped_robot_file() { return (std::filesystem::path(kSourceRoot) / "scenarios/robots/robot5.yaml").string(); }
+std::string shipped_file(const std::string& relative) { return (std::filesystem::path(kSourceRoot) / relative).string(); }
+
+std::string shipped_robot_file() { return shipped_file("scenarios/robots/robot5.yaml"); }
 
 RobotArgsLoaded load_robot_args(const std::string& file, const std::vector<std::string>& sets, const std::string& rom,
                                 const std::string& rom_key) {

@@ -28,6 +28,8 @@ bool read_cli_quantity(const std::string& text, const SourceLoc& loc, const std:
 // The shipped Robot V (scenarios/robots/robot5.yaml of this engine's source tree): the default of
 // every --robot, so commands work from any directory.
 std::string shipped_robot_file();
+// A file of the engine's source tree by its path there ("scenarios/data/...").
+std::string shipped_file(const std::string& relative);
 
 // A robot file named on the command line, with its --set overrides, compiled with a ROM set
 // ("" = its default; `rom_key` names the option for errors).

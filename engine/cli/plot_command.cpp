@@ -80,7 +80,7 @@ void run_plot(const PlotArgs& a) {
   for (const auto& pattern : a.signals)
     for (const auto* col : table.select(pattern)) {
       const DisplayUnit u = display_unit(col->unit, a.units);
-      recorded_units.push_back(col->unit);
+      if (std::find(recorded_units.begin(), recorded_units.end(), col->unit) == recorded_units.end()) recorded_units.push_back(col->unit);
       auto it = std::find_if(panels.begin(), panels.end(), [&](const Panel& p) { return p.unit.name == u.name; });
       if (it == panels.end()) it = panels.insert(panels.end(), Panel{u, {}});
       const auto s = table.series(*col);

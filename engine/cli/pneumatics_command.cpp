@@ -2,14 +2,12 @@
 // in-sample and leave-one-pressure-out errors, with the robot-file lines to paste.
 #include <fmt/format.h>
 
-#include <filesystem>
 
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_values.h"
 #include "cli/commands.h"
-#include "common/version.h"
 #include "dsl/scenario.h"
 #include "pneumatics/force_map.h"
 
@@ -17,7 +15,7 @@ namespace blaberus::cli {
 namespace {
 
 struct FitArgs {
-  std::string data = (std::filesystem::path(kSourceRoot) / "scenarios/data/festo_dmsp20_force_map.csv").string();
+  std::string data = shipped_file("scenarios/data/festo_dmsp20_force_map.csv");
   std::string robot = shipped_robot_file();
   std::string muscle_type = "dmsp20";
   std::string nominal_length = "300 mm";

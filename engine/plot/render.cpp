@@ -38,6 +38,7 @@ constexpr double kEmPerChr = 4.0 / 3.0;
 constexpr double kNumScale = 0.85;    // tick numbers, relative to body text
 constexpr double kTitleScale = 1.15;  // titles
 constexpr double kLegendScale = 0.9;
+constexpr double kLegendInset = 0.6;  // em between the legend and the plot area's edge
 
 // Sizes shared by everything on one page; lengths in mm.
 struct Style {
@@ -219,7 +220,7 @@ std::vector<Panel> layout(const Page& page, const Style& st, double& ylabel_mm) 
   // A legend outside sits right of the plot areas, in a column as wide as the widest.
   for (const Panel& p : panels)
     if (p.legend && p.fig->legend_place == Figure::LegendPlace::Outside)
-      right = std::max(right, legend_size(*p.fig, st).first + 1.4 * em);
+      right = std::max(right, legend_size(*p.fig, st).first + (kLegendInset + 0.8) * em);
   for (int pass = 0; pass < 2; ++pass) {
     for (Panel& p : panels) {
       p.xt = make_ticks(p.x, tick_target(page_w - left - right, 7.0, st));
@@ -310,7 +311,7 @@ void draw_legend(plstream& pl, const Panel& p, const std::vector<std::vector<Poi
   const double em = st.em * kLegendScale;
   const double pad = 0.55 * em, row = 1.45 * em, sample = 2.2 * em, gap = 0.6 * em;
   const auto [lw, lh] = legend_size(f, st);
-  const double inset = 0.6 * st.em;
+  const double inset = kLegendInset * st.em;
   double x0 = 0, y0 = 0;
   if (f.legend_place == Figure::LegendPlace::Outside) {
     // A window in mm from the plot area's right edge to the page's, down to the page bottom,
@@ -477,7 +478,7 @@ nlohmann::json describe_page(const Page& page) {
     if (p.legend) {
       const auto [lw, lh] = legend_size(f, st);
       if (f.legend_place == Figure::LegendPlace::Outside)
-        q["legend"] = {{"place", "outside"}, {"box_mm", {p.x0 + p.w + 0.6 * st.em, p.y0 + p.h - lh, lw, lh}}};
+        q["legend"] = {{"place", "outside"}, {"box_mm", {p.x0 + p.w + kLegendInset * st.em, p.y0 + p.h - lh, lw, lh}}};
       else
         q["legend"] = {{"place", "inside"}};
     }
