@@ -48,7 +48,7 @@ void add_signals_command(CLI::App& app) {
   auto args = std::make_shared<SignalsArgs>();
   auto* c = app.add_subcommand("signals", "List the signals a run recorded (signals.csv or signals.h5): name, unit, samples, rate.\n"
                                           "Units are SI (rad, m, Pa gauge for line pressures, L at standard conditions for air).\n"
-                                          "Example: blaberus signals output/walk-20261213T101500Z-3fa2c1 'joint.RF.*'");
+                                          "Example: blaberus signals output/walk-20261213T101500Z-3fa2c1 'joint.RF.**'");
   c->add_option("run", args->run, "run folder, or a signals.csv / signals.h5 file")->required()->check(CLI::ExistingPath);
   c->add_option("pattern", args->pattern, "name or glob (* within a name part, ** across parts)")->capture_default_str();
   c->callback([args] { run_signals(*args); });

@@ -11,6 +11,8 @@ grep -Eq '^[0-9]+ of [0-9]+ signals in .*signals\.csv' <<<"$all" || fail "no sum
 rf="$("$exe" signals "$tmp/gait" 'joint.RF.*.q')"
 [ "$(grep -c '^joint\.RF\.' <<<"$rf")" -eq 5 ] || fail "expected the five RF joint angles: $rf"
 grep -q '^5 of ' <<<"$rf" || fail "summary should count 5: $rf"
+# The pattern of the --help example.
+grep -q '^10 of ' <<<"$("$exe" signals "$tmp/gait" 'joint.RF.**')" || fail "the --help example's pattern should list RF's 10 joint signals"
 
 # No match: exit 2, and the near pattern that does match.
 set +e; o="$("$exe" signals "$tmp/gait" 'leg.RF.*.q' 2>&1)"; rc=$?; set -e
