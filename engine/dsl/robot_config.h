@@ -119,12 +119,15 @@ struct BodyConfig {
   Length length;
   Mass total_mass;
   Length width{10 * 0.0254}, height{3 * 0.0254};
+  std::optional<Vec3L> com;  // the body's own centre of mass, body frame; default: the origin
   template <class A>
   void visit(A& a) {
     a.field("length", length, "body length", {.min = "0 m", .max = "10 m"});
     a.field("total_mass", total_mass, "mass of the whole robot", {.min = "0 kg", .max = "10000 kg"});
     a.field("width", width, "body width (dynamics: the body is a box of length x width x height)", {.min = "1 mm", .max = "10 m"});
-    a.field("height", height, "body thickness; the seed's \"body height\" of the bounce figure", {.min = "1 mm", .max = "10 m"});
+    a.field("height", height, "body thickness (dynamics: the height of the body box)", {.min = "1 mm", .max = "10 m"});
+    a.field("com", com, "centre of mass of the body without its legs (frame, valves, manifolds, hoses), body frame [x, y, z]; default: the body origin, level with the BC joints",
+            {.min = "-5 m", .max = "5 m"});
   }
 };
 

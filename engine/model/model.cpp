@@ -219,6 +219,7 @@ Model compile_model(const dsl::RobotConfig& cfg, const std::string& rom_set, con
   m.body_width = cfg.body.width.si;
   m.body_height = cfg.body.height.si;
   m.total_mass = cfg.body.total_mass.si;
+  if (cfg.body.com) m.body_com = vec(*cfg.body.com);
   m.rom_set = rom_set.empty() ? cfg.default_rom : rom_set;
   for (const auto& [k, v] : cfg.rom) m.rom_sets.push_back(k);
   if (!cfg.rom.count(m.rom_set)) {

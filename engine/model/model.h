@@ -75,6 +75,7 @@ struct Model {
   std::vector<LegModel> legs;          // canonical order
   double body_length = 0.0, body_width = 0.0, body_height = 0.0;
   double total_mass = 0.0;
+  Eigen::Vector3d body_com = Eigen::Vector3d::Zero();  // the body's own (legs excluded), body frame [m]
   std::string fingerprint;             // geometry + active ROM + convention
   int joint_count() const;
   int valve_count() const { return 4 * joint_count(); }

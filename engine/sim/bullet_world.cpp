@@ -85,7 +85,7 @@ void BulletWorld::build_multibody() {
   for (int i = 0; i < n; ++i) {
     const auto& l = rd_.links[static_cast<std::size_t>(i)];
     const Matrix3d P = l.parent < 0 ? Matrix3d::Identity() : rd_.links[static_cast<std::size_t>(l.parent)].principal;
-    const Vector3d parent_com = l.parent < 0 ? Vector3d::Zero() : rd_.links[static_cast<std::size_t>(l.parent)].com;
+    const Vector3d parent_com = l.parent < 0 ? rd_.body_com : rd_.links[static_cast<std::size_t>(l.parent)].com;
     const Matrix3d& L = l.principal;
     // Bullet's rotParentToThis maps parent-frame coordinates to this link's frame at q = 0.
     mb->setupRevolute(i, l.mass, bt(l.inertia), l.parent, bt_rotation(L.transpose() * P), bt(Vector3d(L.transpose() * l.axis)),
@@ -134,7 +134,7 @@ void BulletWorld::add_colliders() {
   {
     auto box = std::make_unique<btBoxShape>(bt(rd_.body_half_extents));
     auto c = std::make_unique<btCompoundShape>();
-    c->addChildShape(btTransform::getIdentity(), box.get());
+    c->addChildShape(btTransform(btQuaternion::getIdentity(), bt(Vector3d(-rd_.body_com))), box.get());
     impl_->shapes.push_back(std::move(box));
     add(-1, std::move(c), o_.segment_friction);
   }
@@ -173,7 +173,7 @@ void BulletWorld::add_colliders() {
 void BulletWorld::set_state(const Eigen::Isometry3d& body, std::span<const double> q, std::span<const double> qdot) {
   btMultiBody* mb = impl_->body;
   if (static_cast<int>(q.size()) != link_count()) throw RunError("BulletWorld::set_state: wrong number of joint angles");
-  mb->setBasePos(bt(Vector3d(body.translation())));
+  mb->setBasePos(bt(Vector3d(body * rd_.body_com)));
   mb->setWorldToBaseRot(bt_rotation(body.linear().transpose()));
   mb->setBaseVel(btVector3(0, 0, 0));
   mb->setBaseOmega(btVector3(0, 0, 0));
@@ -247,7 +247,7 @@ Eigen::Isometry3d BulletWorld::body_pose() const {
   const btQuaternion r = mb->getWorldToBaseRot().inverse();
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = Eigen::Quaterniond(r.w(), r.x(), r.y(), r.z()).toRotationMatrix();
-  t.translation() = eig(mb->getBasePos());
+  t.translation() = eig(mb->getBasePos()) - t.linear() * rd_.body_com;  // the base sits at the body's centre of mass
   return t;
 }
 Vector3d BulletWorld::body_velocity() const { return eig(impl_->body->getBaseVel()); }

@@ -19,8 +19,8 @@ StaticLoad static_load(const model::Model& model, const RobotDynamics& rd, const
     std::vector<double> ql(q.begin() + leg.first_joint, q.begin() + leg.first_joint + leg.dof());
     feet.push_back(kinematics::forward_kinematics(leg, ql).body_frame[4]);
   }
-  // Centre of mass of the whole robot (the body's is at the origin).
-  Vector3d com = Vector3d::Zero();
+  // Centre of mass of the whole robot.
+  Vector3d com = rd.body_mass * rd.body_com;
   for (std::size_t i = 0; i < rd.links.size(); ++i) com += rd.links[i].mass * placed[i].com;
   com /= rd.total_mass();
   const double W = load_share * rd.total_mass() * gravity;

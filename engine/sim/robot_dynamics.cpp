@@ -140,6 +140,8 @@ RobotDynamics robot_dynamics(const model::Model& model, const dsl::SourceMap* so
                      fmt::format("the legs weigh {:.3f} kg, more than the whole robot ({:.3f} kg)", leg_mass, model.total_mass));
   const double L = model.body_length, W = model.body_width, H = model.body_height;
   rd.body_half_extents = Vector3d(L, W, H) / 2;
+  rd.body_com = model.body_com;
+  // The box's inertia, taken about the body's centre of mass wherever body.com puts it.
   rd.body_inertia = rd.body_mass / 12 * Vector3d(W * W + H * H, L * L + H * H, L * L + W * W);
   return rd;
 }

@@ -41,6 +41,7 @@ struct FootDynamics {
 
 struct RobotDynamics {
   double body_mass = 0;                           // [kg]
+  Eigen::Vector3d body_com = Eigen::Vector3d::Zero();  // the body's own centre of mass, body frame [m]
   Eigen::Vector3d body_inertia = Eigen::Vector3d::Zero();  // principal, body axes [kg m^2]
   Eigen::Vector3d body_half_extents = Eigen::Vector3d::Zero();  // the body box [m]
   std::vector<LinkDynamics> links;                // robot joint order
