@@ -204,6 +204,10 @@ json forward_velocity(const WalkingTrace& tr, const Window& w) {
   return e;
 }
 
+// Robot V's 18 in overall standing height (chapter 1) and its centre of mass 12.5 in above the
+// stance feet (section 3.5.1).
+constexpr double kSeedStandingHeight = 18 * kIn, kSeedComHeight = 12.5 * kIn;
+
 json body_motion(const WalkingTrace& tr, const Window& w) {
   json e = {{"peak_to_peak_in", nullptr}, {"peak_to_peak_m", nullptr}, {"fraction_of_body_height", nullptr},
             {"fraction_of_standing_height", nullptr}, {"cycles", w.has_cycles() ? json(w.cycles) : json(nullptr)}};
@@ -225,6 +229,9 @@ json body_motion(const WalkingTrace& tr, const Window& w) {
     else e["fraction_of_body_height_reason"] = "body_height is not set";
     if (tr.standing_height > 0) e["fraction_of_standing_height"] = num(ptp.mean() / tr.standing_height);
     else e["fraction_of_standing_height_reason"] = "standing_height is not set";
+    // The seed's "12 % of body height" names no height: its candidates, as the seed gives them.
+    e["fraction_of_seed_standing_height"] = num(ptp.mean() / kSeedStandingHeight);
+    e["fraction_of_seed_com_height"] = num(ptp.mean() / kSeedComHeight);
   }
   const char* names[3] = {"roll", "pitch", "yaw"};
   const std::string rr = body_window_reason(tr, w, tr.body_rpy, "body_rpy");
@@ -261,7 +268,7 @@ json stability(const WalkingTrace& tr) {
     }
     if (!why.empty()) continue;
     if (tr.standing_height > 0 && tr.body_pos[i].z() < floor_z)
-      why = fmt::format("body COM at {:.4g} m, below {:g} % of the standing height {:.4g} m", tr.body_pos[i].z(), 100 * kFallHeightFraction,
+      why = fmt::format("body origin at {:.4g} m, below {:g} % of the standing height {:.4g} m", tr.body_pos[i].z(), 100 * kFallHeightFraction,
                         tr.standing_height);
     else if (rpy && std::abs(tr.body_rpy[i].x() * kDeg) > kFallTiltDeg) why = fmt::format("|roll| {:.1f} deg > {:g} deg", std::abs(tr.body_rpy[i].x() * kDeg), kFallTiltDeg);
     else if (rpy && std::abs(tr.body_rpy[i].y() * kDeg) > kFallTiltDeg) why = fmt::format("|pitch| {:.1f} deg > {:g} deg", std::abs(tr.body_rpy[i].y() * kDeg), kFallTiltDeg);

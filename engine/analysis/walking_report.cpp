@@ -72,10 +72,15 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
   }
   out.push_back(row(m, "whole cycles used", "window", "cycles", "cycles", "", 1.0, "cycles_reason"));
   if (!held) {
-    out.push_back(row(m, "body bounce / body height", "body_motion", "fraction_of_body_height", "%",
-                      like_seed ? "12 (fig. 65, ground; cockroach 10)" : "", 100.0));
-    out.push_back(row(m, "body bounce / standing height", "body_motion", "fraction_of_standing_height", "%", "", 100.0));
+    // Fig. 65's 12 % "of body height" names no height; the README argues for the centre of mass's
+    // 12.5 in above the feet (the height a cockroach's bounce is measured against) and puts the
+    // seed's number beside that row only.
     out.push_back(row(m, "body bounce peak-to-peak", "body_motion", "peak_to_peak_in", "in"));
+    out.push_back(row(m, "body bounce / seed COM height above the feet (12.5 in)", "body_motion", "fraction_of_seed_com_height", "%",
+                      like_seed ? "12 (fig. 65, ground; cockroach 10)" : "", 100.0));
+    out.push_back(row(m, "body bounce / seed standing height (18 in)", "body_motion", "fraction_of_seed_standing_height", "%", "", 100.0));
+    out.push_back(row(m, "body bounce / body thickness", "body_motion", "fraction_of_body_height", "%", "", 100.0));
+    out.push_back(row(m, "body bounce / our standing height", "body_motion", "fraction_of_standing_height", "%", "", 100.0));
     for (const char* a : {"roll", "pitch", "yaw"}) {
       const std::string leaf = std::string(a) + "_mean_cycle_range_deg";
       out.push_back(row(m, fmt::format("{} range per cycle", a), "body_motion", leaf.c_str(), "deg", "", 1.0, "rotation_reason"));
@@ -87,6 +92,14 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
     record::Metric fell_at = row(m, "fell at", "stability", "fell_at_s", "s");
     if (std::isnan(fell_at.value) && value_of(m, {"stability", "fell"}) == 0.0) fell_at.why = "the robot did not fall";
     out.push_back(fell_at);
+  }
+  // Where the weight sits (the start pose, body level): seed ch. 1 puts the centre of mass over
+  // the rear BC joints, 3.6875 in above the BC joints (3.5.1).
+  if (const json* b = at_path(m, {"balance"}); b && b->contains("robot_com_body_in")) {
+    out.push_back({"robot centre of mass ahead of the rear BC joints", value_of(*b, {"com_ahead_of_rear_bc_in"}), "in", "0 (ch. 1: over the rear BC joints)"});
+    out.push_back({"robot centre of mass above the BC joints", (*b)["robot_com_body_in"][2].get<double>(), "in", "3.6875 (3.5.1)"});
+    for (const auto& t : (*b)["tripod_stability_margins"])
+      out.push_back({"static stability margin, tripod " + t["legs"].get<std::string>(), t["margin_in"].get<double>(), "in", ""});
   }
   if (per_joint && m.contains("joints"))
     for (const auto& [name, j] : m["joints"].items()) {

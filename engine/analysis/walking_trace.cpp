@@ -56,6 +56,10 @@ WalkingTrace walking_trace_from_signals(record::MemorySink& memory, const seam::
     if (with_contact) {
       const auto contact = column(memory, record::leg_signal(leg, "contact"), n);
       for (std::size_t k = 0; k < n; ++k) tr.foot_contact[l][k] = contact[k] > 0.5 ? 1 : 0;
+      if (memory.find(record::leg_signal(leg, "load"))) {
+        tr.foot_load.resize(nl);
+        tr.foot_load[l] = column(memory, record::leg_signal(leg, "load"), n);
+      }
     }
   }
   // The body: recorded, or held at the origin by a plant that has no world.

@@ -24,10 +24,11 @@ struct WalkingTrace {
   std::vector<std::vector<Eigen::Vector3d>> foot_des, foot;  // [leg][sample] BC-joint frame, m
   std::vector<std::vector<char>> stance;                     // [leg][sample] 1 = commanded stance
   std::vector<std::vector<char>> foot_contact;  // [leg][sample] 1 = foot on the ground (may be empty: air walking)
-  std::vector<Eigen::Vector3d> body_pos;  // [sample] world position of the body's centre of mass, m (x forward, z up from the ground)
+  std::vector<std::vector<double>> foot_load;   // [leg][sample] N, the ground's normal force (empty unless leg.*.load was recorded)
+  std::vector<Eigen::Vector3d> body_pos;  // [sample] world position of the body frame's origin (level with the BC joints), m (x forward, z up from the ground)
   std::vector<Eigen::Vector3d> body_rpy;  // [sample] roll, pitch, yaw, rad
   std::vector<ContactEvent> contacts;
-  double standing_height = 0;      // body COM height above the ground when standing [m]
+  double standing_height = 0;      // body origin's height above the ground when the feet just touch [m]
   double body_height = 0;          // the body's own vertical thickness [m] (the seed's "body height" for bounce %)
   double air_used_std_litres = 0;  // standard litres drawn from the supply
   double sim_seconds = 0, cpu_seconds = 0;  // for the real-time factor

@@ -54,6 +54,8 @@ void BulletRig::add_signals(record::SignalRegistry& registry, int d) {
   if (pneumatics)
     for (const auto& line : pneumatics->lines) line_p_.push_back(registry.add(record::line_signal(line.name, "p_gauge"), "Pa", d));
   for (const auto& leg : bullet->layout().legs) contact_.push_back(registry.add(record::leg_signal(leg.name, "contact"), "1", d));
+  for (const auto& leg : bullet->layout().legs)
+    load_.push_back(registry.add(record::leg_signal(leg.name, "load"), "N", d, "the ground's force on the foot along the surface normal (ground truth)"));
   for (std::size_t i = 0; i < body_.size(); ++i) body_[i] = registry.add(record::kBodySignals[i], i < 3 ? "m" : "rad", d);
   air_ = registry.add(record::kAirUsedSignal, "L", d,
                       "air drawn from the supply since the start, in litres at standard conditions (ANR: 20 degC, 100 kPa, 65 % RH; 1.2041 kg/m^3)");
@@ -68,6 +70,8 @@ void BulletRig::set_signals(record::SignalRegistry& registry) const {
   }
   const auto& touching = bullet->feet_touching();
   for (std::size_t l = 0; l < contact_.size(); ++l) registry.set(contact_[l], touching[l] ? 1.0 : 0.0);
+  const auto& loads = bullet->foot_normal_forces();
+  for (std::size_t l = 0; l < load_.size(); ++l) registry.set(load_[l], loads[l]);
   if (const auto* ps = bullet->pneumatic_state())
     for (std::size_t l = 0; l < line_p_.size(); ++l) registry.set(line_p_[l], ps->lines[l].pressure - pneumatics->atmosphere);
   registry.set(air_, sim::standard_litres(bullet->air_used_kg()));
@@ -83,6 +87,30 @@ void BulletRig::add_metrics(nlohmann::json& metrics) const {
                    {"missed_by", precharge.torque_error[j]}});
   metrics["precharge"] = pre;
   metrics["terrain"] = terrain.describe();
+  metrics["balance"] = balance_json();
+}
+
+nlohmann::json BulletRig::balance_json() const {
+  constexpr double kIn = 0.0254;
+  nlohmann::json b = nlohmann::json::object();
+  if (!model || q0.empty()) return b;
+  const Eigen::Vector3d com = sim::robot_com(*model, dynamics, q0);
+  b["pose"] = "the start pose, body level";
+  b["robot_com_body_in"] = {com.x() / kIn, com.y() / kIn, com.z() / kIn};
+  b["body_com_body_in"] = {dynamics.body_com.x() / kIn, dynamics.body_com.y() / kIn, dynamics.body_com.z() / kIn};
+  double rear_x = 0;
+  int rear = 0;
+  for (const auto& leg : model->legs)
+    if (leg.type == "rear") rear_x += leg.attachment.x(), ++rear;
+  if (rear > 0) b["com_ahead_of_rear_bc_in"] = (com.x() - rear_x / rear) / kIn;
+  nlohmann::json margins = nlohmann::json::array();
+  for (const auto& m : sim::tripod_margins(*model, dynamics, q0)) margins.push_back({{"legs", m.legs}, {"margin_in", m.margin / kIn}});
+  b["tripod_stability_margins"] = margins;
+  const auto feet = sim::feet_in_body(*model, q0);
+  nlohmann::json is = {{"foot_force_N", standing.foot_force}, {"feet_body_m", nlohmann::json::array()}};
+  for (const auto& f : feet) is["feet_body_m"].push_back({f.x(), f.y(), f.z()});
+  b["inverse_statics"] = is;
+  return b;
 }
 
 void BulletRig::write_files(const record::RunFolder& run) const {
@@ -90,7 +118,16 @@ void BulletRig::write_files(const record::RunFolder& run) const {
   for (const auto& l : dynamics.links)
     links.push_back({{"joint", l.name}, {"segment", l.segment}, {"mass_kg", l.mass}, {"com_m", {l.com.x(), l.com.y(), l.com.z()}},
                      {"principal_inertia_kg_m2", {l.inertia.x(), l.inertia.y(), l.inertia.z()}}, {"inertia_assumed", l.inertia_assumed}});
-  write_file_atomic(run.file("dynamics.json"), nlohmann::json{{"body_mass_kg", dynamics.body_mass}, {"links", links}}.dump(2) + "\n");
+  const auto b = balance_json();
+  nlohmann::json out{{"body_mass_kg", dynamics.body_mass},
+                     {"body_com_m", {dynamics.body_com.x(), dynamics.body_com.y(), dynamics.body_com.z()}},
+                     {"total_mass_kg", dynamics.total_mass()}};
+  if (b.contains("robot_com_body_in")) {
+    out["robot_com_at_start_pose_in"] = b["robot_com_body_in"];
+    out["tripod_stability_margins"] = b["tripod_stability_margins"];
+  }
+  out["links"] = links;
+  write_file_atomic(run.file("dynamics.json"), out.dump(2) + "\n");
 }
 
 seam::Ticks control_ticks(const dsl::LoadedScenario& loaded) {
@@ -192,6 +229,9 @@ void place_rig(BulletRig& rig, const dsl::LoadedScenario& loaded, const model::M
       break;
     }
   }
+  rig.model = &model;
+  rig.q0 = q0;
+  rig.standing = sim::static_load(model, rig.dynamics, q0, std::vector<char>(model.legs.size(), 1), 1.0, s.dynamics.gravity.si);
   rig.bullet->restart_from(q0, body, gauge);
 }
 

@@ -56,7 +56,8 @@ void apply_reflex(std::array<double, 4>& duties, const double p_gauge[2], const 
     auto& in = duties[static_cast<std::size_t>(2 * role)];
     auto& out = duties[static_cast<std::size_t>(2 * role + 1)];
     out = 0.0;
-    in = std::max(in, std::min(1.0, gain * (p_min[role] - p_gauge[role]) / p_min[role]));
+    // Added to the joint controller's demand on that line (seed 8.5.3), not a floor under it.
+    in = std::min(1.0, in + gain * (p_min[role] - p_gauge[role]) / p_min[role]);
   }
 }
 
@@ -66,7 +67,7 @@ void compute_duties(const pneumatics::PneumaticModel& pm, const ControllerSettin
     const double u = joint_demand(c.kind, c.gains[j], demand[j], feedback[j]);
     auto d = joint_duties(u, pm.joints[j].flexion, c.deadband);
     if (c.reflex) {
-      const double p_min[2] = {pm.lines[2 * j].reflex_pressure_gauge, pm.lines[2 * j + 1].reflex_pressure_gauge};
+      const double p_min[2] = {pm.lines[2 * j].reflex_pressure_at(feedback[j].q), pm.lines[2 * j + 1].reflex_pressure_at(feedback[j].q)};
       apply_reflex(d, feedback[j].p_gauge, p_min, c.reflex_gain);
     }
     std::copy(d.begin(), d.end(), duties.begin() + static_cast<std::ptrdiff_t>(4 * j));

@@ -11,8 +11,9 @@
 //   u s > 0: flexor inlet d, extensor outlet d (flexor fills, extensor vents)
 //   u s < 0: extensor inlet d, flexor outlet d
 // so a line never has inlet and outlet commanded together. The tensioning reflex then looks at
-// each line: below its offline minimum pressure its outlet is closed and its inlet opened by
-// at least reflex_gain * (p_min - p) / p_min (gauge pressures).
+// each line: below its offline minimum pressure at the measured joint angle (PressureLine::
+// reflex_pressure_at) its outlet is closed and reflex_gain * (p_min - p) / p_min (gauge
+// pressures) is added to its inlet duty: the seed's minimum "added to the actuator pressure".
 #include <array>
 #include <span>
 #include <vector>

@@ -16,14 +16,15 @@
 
 namespace blaberus::dsl {
 
-enum class TaskKind { Workspace, IkGrid, IkTrain, IkValidation, ActuatorTestRig, MuscleForceMap, JointStep, Gait, Walking };
+enum class TaskKind { Workspace, IkGrid, IkTrain, IkValidation, ActuatorTestRig, MuscleForceMap, JointStep, Gait, Walking, TensioningReflex };
 template <>
 struct EnumNames<TaskKind> {
   static constexpr std::array names{std::pair{TaskKind::Workspace, "workspace"}, std::pair{TaskKind::IkGrid, "ik_grid"},
                                     std::pair{TaskKind::IkTrain, "ik_train"}, std::pair{TaskKind::IkValidation, "ik_validation"},
                                     std::pair{TaskKind::ActuatorTestRig, "actuator_test_rig"},
                                     std::pair{TaskKind::MuscleForceMap, "muscle_force_map"}, std::pair{TaskKind::JointStep, "joint_step"},
-                                    std::pair{TaskKind::Gait, "gait"}, std::pair{TaskKind::Walking, "walking"}};
+                                    std::pair{TaskKind::Gait, "gait"}, std::pair{TaskKind::Walking, "walking"},
+                                    std::pair{TaskKind::TensioningReflex, "tensioning_reflex"}};
 };
 
 enum class BackendKind { Kinematic, Bullet, Hardware };
@@ -88,6 +89,17 @@ struct OutputConfig {
   }
 };
 
+// The tensioning_reflex task: air walking without and with the reflex (seed 8.5.3).
+struct TensioningReflexConfig {
+  std::string leg = "RF";
+  std::vector<double> collapse_scales{0.5, 1.0, 2.0};
+  template <class A>
+  void visit(A& a) {
+    a.field("leg", leg, "the leg whose joint and foot errors are compared (the seed's figures 83-86: RF)");
+    a.field("collapse_scales", collapse_scales, "run the comparison at the buckling model's collapse force times each of these", {.min = "0.01", .max = "100"});
+  }
+};
+
 struct Scenario {
   int schema_version = 1;
   std::string name;
@@ -109,6 +121,7 @@ struct Scenario {
   GaitConfig gait;
   DynamicsConfig dynamics;
   WalkingConfig walking;
+  TensioningReflexConfig tensioning_reflex;
   OutputConfig output;
   std::optional<RenderConfig> render;
   template <class A>
@@ -116,7 +129,7 @@ struct Scenario {
     a.field("schema_version", schema_version, "scenario language version this file is written for", {.required = true, .min = "1", .max = "1"});
     a.field("name", name, "scenario name (run folders are named after it); default: the file name");
     a.field("description", description, "what the scenario is for");
-    a.field("task", task, "what the scenario does: workspace | ik_grid | ik_train | ik_validation | actuator_test_rig | muscle_force_map | joint_step | gait | walking", {.required = true});
+    a.field("task", task, "what the scenario does: workspace | ik_grid | ik_train | ik_validation | actuator_test_rig | muscle_force_map | joint_step | gait | walking | tensioning_reflex", {.required = true});
     a.field("backend", backend, "where it runs: kinematic | bullet | hardware");
     a.field("seed", seed, "random seed; the same seed gives the same numbers");
     a.field("robot", robot, "the robot: a robot file (robots/robot5.yaml) or its contents", {.required = true});
@@ -133,6 +146,7 @@ struct Scenario {
     a.field("gait", gait, "settings of the gait task (foot paths, tripod, Cruse network, kinematic plant)");
     a.field("dynamics", dynamics, "the Bullet plant: physics step, contacts, feet, terrain, ground model, sensors, divergence guard");
     a.field("walking", walking, "settings of the walking task (mode air | supported | ground | standing, duration, initial state)");
+    a.field("tensioning_reflex", tensioning_reflex, "settings of the tensioning_reflex task (air walking without and with the reflex)");
     a.field("output", output, "what the run writes");
     a.field("render", render, "snapshots of the run under snapshots/ (OSMesa): {at: [0.6 s], views: [side, iso]} or {every: 50 ms}");
     a.ignore("params");

@@ -32,6 +32,14 @@ std::vector<double> rom_samples(double lo, double hi, int n) {
 
 }  // namespace
 
+double PressureLine::reflex_pressure_at(double q) const {
+  if (reflex_table.empty() || !(reflex_dq > 0)) return reflex_pressure_gauge;
+  const double x = std::clamp((q - reflex_q0) / reflex_dq, 0.0, static_cast<double>(reflex_table.size() - 1));
+  const auto i = std::min(static_cast<std::size_t>(x), reflex_table.size() - 2);
+  const double f = x - static_cast<double>(i);
+  return (1 - f) * reflex_table[i] + f * reflex_table[i + 1];
+}
+
 int PneumaticModel::muscle_count() const {
   int n = 0;
   for (const auto& l : lines) n += static_cast<int>(l.muscles.size());
@@ -175,8 +183,9 @@ PneumaticModel compile_pneumatics(const dsl::PneumaticsConfig& cfg, const model:
     double reach_lo = std::numeric_limits<double>::infinity(), reach_hi = -reach_lo;
     std::string why;
     std::vector<double> q = mid;
-    std::vector<double> reflex(2, 0.0);
-    for (const double qj : qs) {
+    std::vector<std::vector<double>> reflex(2, std::vector<double>(qs.size(), 0.0));
+    for (std::size_t k = 0; k < qs.size(); ++k) {
+      const double qj = qs[k];
       q[static_cast<std::size_t>(j)] = qj;
       bool ok = true;
       for (int role = 0; role < 2; ++role) {
@@ -193,8 +202,8 @@ PneumaticModel compile_pneumatics(const dsl::PneumaticsConfig& cfg, const model:
             why = fmt::format("the {} would be stretched {:.1f} % at {:.1f} deg (its limit is {:.1f} %)", role == 0 ? "flexor" : "extensor",
                               -100 * h, qj * kDeg, 100 * t.max_stretch);
           } else {
-            reflex[static_cast<std::size_t>(role)] =
-                std::max(reflex[static_cast<std::size_t>(role)], pressure_for_tension(t, force_model, pm.reflex_tension, h));
+            auto& p = reflex[static_cast<std::size_t>(role)][k];
+            p = std::max(p, pressure_for_tension(t, force_model, pm.reflex_tension, h));
           }
         }
       }
@@ -214,13 +223,16 @@ PneumaticModel compile_pneumatics(const dsl::PneumaticsConfig& cfg, const model:
     for (int role = 0; role < 2; ++role) {
       auto& line = pm.lines[static_cast<std::size_t>(2 * j + role)];
       if (line.reflex_pressure_gauge >= 0) continue;
-      double p = reflex[static_cast<std::size_t>(role)];
-      if (p > supply_gauge) {
-        pm.reach_warnings.push_back(fmt::format("line {}: the tensioning reflex would need {:.0f} kPa (gauge), more than the supply; capped",
-                                                line.name, p / 1e3));
-        p = supply_gauge;
-      }
-      line.reflex_pressure_gauge = p;
+      auto& table = reflex[static_cast<std::size_t>(role)];
+      const double worst = *std::max_element(table.begin(), table.end());
+      if (worst > supply_gauge)
+        pm.reach_warnings.push_back(fmt::format("line {}: the tensioning reflex would need up to {:.0f} kPa (gauge), more than the supply; capped",
+                                                line.name, worst / 1e3));
+      for (auto& p : table) p = std::min(p, supply_gauge);
+      line.reflex_pressure_gauge = std::min(worst, supply_gauge);
+      line.reflex_table = std::move(table);
+      line.reflex_q0 = qs.front();
+      line.reflex_dq = (qs.back() - qs.front()) / static_cast<double>(qs.size() - 1);
     }
   }
   return pm;

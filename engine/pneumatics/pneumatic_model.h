@@ -41,7 +41,14 @@ struct PressureLine {
   int joint = 0;
   std::vector<Muscle> muscles;
   double dead_volume = 0;    // tube + fittings [m^3]
-  double reflex_pressure_gauge = 0;  // tensioning reflex minimum [Pa, gauge]
+  double reflex_pressure_gauge = 0;  // tensioning reflex minimum [Pa, gauge]: its largest value over the ROM
+  // The reflex minimum against the line's joint angle, computed offline over the joint's ROM (the
+  // other joints at mid range): what keeps every muscle of the line in tension there, so none is
+  // pushed shorter than its free length and buckles (seed 8.5.3). Empty: reflex_pressure_gauge
+  // everywhere (the robot file set it).
+  std::vector<double> reflex_table;
+  double reflex_q0 = 0, reflex_dq = 0;  // joint angle of the first sample, spacing [rad]
+  double reflex_pressure_at(double q) const;  // [Pa, gauge], linear between samples, held beyond the ROM
 };
 
 struct JointActuation {

@@ -68,7 +68,7 @@ StepRun run_step(const dsl::LoadedScenario& loaded, const model::Model& model, c
   // With the reflex the lines have been held at their minimum pressure before the run starts;
   // without it they start at ambient.
   if (reflex)
-    for (const auto& l : pm.lines) o.initial_gauge.push_back(l.reflex_pressure_gauge);
+    for (const auto& l : pm.lines) o.initial_gauge.push_back(l.reflex_pressure_at(o.initial_q[static_cast<std::size_t>(l.joint)]));
   std::vector<control::JointDemand> demand(nj);
   for (std::size_t i = 0; i < nj; ++i) demand[i].angle = o.initial_q[i];
   sim::JointRigPlant plant(pm, seam::layout_of(model), o);
@@ -216,8 +216,10 @@ bool run_joint_step(TaskContext& ctx) {
     metrics.push_back({"mean absolute error after the step, " + w, m.mean_abs_error, "deg", r.reflex ? "smaller with the reflex (fig. 84)" : ""});
     metrics.push_back({"interlock conflicts, " + w, static_cast<double>(r.conflicts), "", ""});
   }
-  metrics.push_back({"reflex pressure, flexor", pm.lines[static_cast<std::size_t>(2 * j)].reflex_pressure_gauge / 1e3, "kPa gauge", ""});
-  metrics.push_back({"reflex pressure, extensor", pm.lines[static_cast<std::size_t>(2 * j + 1)].reflex_pressure_gauge / 1e3, "kPa gauge", ""});
+  metrics.push_back({"reflex pressure at the start, flexor", pm.lines[static_cast<std::size_t>(2 * j)].reflex_pressure_at(cfg.from.si) / 1e3, "kPa gauge", ""});
+  metrics.push_back({"reflex pressure at the start, extensor", pm.lines[static_cast<std::size_t>(2 * j + 1)].reflex_pressure_at(cfg.from.si) / 1e3, "kPa gauge", ""});
+  metrics.push_back({"reflex pressure at the end, flexor", pm.lines[static_cast<std::size_t>(2 * j)].reflex_pressure_at(cfg.to.si) / 1e3, "kPa gauge", ""});
+  metrics.push_back({"reflex pressure at the end, extensor", pm.lines[static_cast<std::size_t>(2 * j + 1)].reflex_pressure_at(cfg.to.si) / 1e3, "kPa gauge", ""});
   ctx.run.write_metrics(metrics);
   record::Report rep;
   rep.title = "Joint step: " + loaded.scenario.name;

@@ -12,7 +12,7 @@ namespace {
 
 RomRequest no_rom(const dsl::Scenario&) { return {}; }
 
-const std::array<TaskEntry, 9> kTasks{{
+const std::array<TaskEntry, 10> kTasks{{
     {dsl::TaskKind::Workspace, [](const dsl::Scenario& s) { return RomRequest{s.workspace.rom, "workspace.rom"}; }, validate_workspace, run_workspace},
     {dsl::TaskKind::IkGrid, [](const dsl::Scenario& s) { return RomRequest{s.ik_grid.rom, "ik_grid.rom"}; }, validate_ik_grid, run_ik_grid},
     {dsl::TaskKind::IkTrain, [](const dsl::Scenario& s) { return RomRequest{s.ik_train.rom, "ik_train.rom"}; }, validate_ik_train, run_ik_train},
@@ -23,6 +23,8 @@ const std::array<TaskEntry, 9> kTasks{{
     {dsl::TaskKind::JointStep, no_rom, validate_joint_step, run_joint_step},
     {dsl::TaskKind::Gait, [](const dsl::Scenario& s) { return RomRequest{s.gait.rom, "gait.rom"}; }, validate_gait, run_gait},
     {dsl::TaskKind::Walking, [](const dsl::Scenario& s) { return RomRequest{s.gait.rom, "gait.rom"}; }, validate_walking, run_walking},
+    {dsl::TaskKind::TensioningReflex, [](const dsl::Scenario& s) { return RomRequest{s.gait.rom, "gait.rom"}; }, validate_tensioning_reflex,
+     run_tensioning_reflex},
 }};
 
 }  // namespace

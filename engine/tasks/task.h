@@ -74,6 +74,9 @@ void validate_actuator_rig(const dsl::LoadedScenario& loaded, const model::Model
 bool run_force_map(TaskContext& ctx);
 void validate_force_map(const dsl::LoadedScenario& loaded, const model::Model& model);
 bool run_joint_step(TaskContext& ctx);
+// Air walking without and with the tensioning reflex, at each collapse-force scale (seed 8.5.3).
+bool run_tensioning_reflex(TaskContext& ctx);
+void validate_tensioning_reflex(const dsl::LoadedScenario& loaded, const model::Model& model);
 void validate_joint_step(const dsl::LoadedScenario& loaded, const model::Model& model);
 
 }  // namespace blaberus::tasks

@@ -7,6 +7,7 @@
 #include <ctime>
 #include <nlohmann/json.hpp>
 
+#include "analysis/standing_balance.h"
 #include "analysis/walking_metrics.h"
 #include "analysis/walking_report.h"
 #include "assemble/controller_run.h"
@@ -26,7 +27,7 @@ double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC
 }  // namespace
 
 const std::vector<std::string>& walking_analysed_signals() {
-  static const std::vector<std::string> keep{"joint.**", "leg.**", "body.*"};
+  static const std::vector<std::string> keep{"joint.**", "leg.**", "body.*"};  // leg.** keeps leg.*.load for standing
   return keep;
 }
 
@@ -88,6 +89,17 @@ bool run_walking(TaskContext& ctx) {
                     {"ik_off_target", run.controller().ik_off_target()}, {"backend", std::string(dsl::enum_name(s.backend))},
                     {"mode", std::string(dsl::enum_name(s.walking.mode))}, {"gait", std::string(dsl::enum_name(s.gait.generator))}};
   rig.add_metrics(metrics);
+  std::vector<record::Table> tables;
+  if (s.walking.mode == dsl::WalkingMode::Standing && metrics.contains("balance") && metrics["balance"].contains("inverse_statics")) {
+    analysis::StaticSupport is;
+    const auto& isj = metrics["balance"]["inverse_statics"];
+    is.foot_force = isj["foot_force_N"].get<std::vector<double>>();
+    for (const auto& f : isj["feet_body_m"]) is.feet.emplace_back(f[0].get<double>(), f[1].get<double>(), f[2].get<double>());
+    std::vector<Eigen::Vector3d> attachments;
+    for (const auto& leg : model.legs) attachments.push_back(leg.attachment);
+    metrics["standing_balance"] = analysis::standing_balance(tr, attachments, is, model.body_length);
+    tables.push_back(analysis::standing_balance_table(metrics["standing_balance"]));
+  }
   auto report_metrics = analysis::walking_report_metrics(metrics);
   ctx.run.write_metrics(report_metrics);
   write_file_atomic(ctx.run.file("walking_metrics.json"), metrics.dump(2) + "\n");
@@ -111,6 +123,7 @@ bool run_walking(TaskContext& ctx) {
   for (auto& f : assemble::gait_facts(s)) rep.facts.push_back(std::move(f));
   rep.metrics = analysis::walking_report_metrics(metrics, false);
   rep.tables = {analysis::walking_joint_error_table(metrics)};
+  rep.tables.insert(rep.tables.end(), tables.begin(), tables.end());
   rep.figures = figures;
   ctx.run.write_report(rep);
   fail_if_not_finished(result, ctx);

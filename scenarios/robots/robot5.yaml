@@ -96,7 +96,10 @@ legs:
     table_lengths: [1.75 in, 5.5 in, 7.74 in, 9.875 in]   # table 5
     segments:   # table 8 (its third rear row is labelled "Femur" again; it is the tibia)
       coxa: {joint: beta, mass: 7.0427385e-1 lb, inertia: {xx: 2.026711 lb*in^2, yy: 5.259318 lb*in^2, zz: 5.742432 lb*in^2, xy: 1.184812e-1 lb*in^2, xz: 1.752532e-1 lb*in^2, yz: -2.973040e-2 lb*in^2}}
-      femur: {joint: cf, mass: 5.7845330e-1 lb, note: "table 8's inertia for the rear femur is unreadable"}
+      # Table 8's rear femur prints Ixx, Izz, Ixy, Iyz and (twice, differently) Ixz, but no Iyy.
+      # ASSUMPTION: Iyy = 1.05 Ixx, the middle femur's ratio (5.124 / 4.881); Ixz the first printing.
+      femur: {joint: cf, mass: 5.7845330e-1 lb, inertia: {xx: 5.734787 lb*in^2, yy: 6.021526 lb*in^2, zz: 7.842661e-1 lb*in^2, xy: -2.458232e-4 lb*in^2, xz: -2.823871e-3 lb*in^2, yz: -4.468933e-1 lb*in^2},
+              note: "table 8; Iyy assumed (1.05 Ixx, as the middle femur)"}
       tibia: {joint: ft, mass: 2.7244938e-1 lb, inertia: {xx: 4.877462 lb*in^2, yy: 6.465154e-2 lb*in^2, zz: 4.877484 lb*in^2, xy: 8.794328e-2 lb*in^2, xz: 2.341940e-5 lb*in^2, yz: -1.361265e-3 lb*in^2}}
 
 # Meshes drawing each segment (renderer, URDF export): the parametric meshes that
@@ -216,7 +219,16 @@ pneumatics:
       sarosi: {a: 0.000100136 m^2, b: 415.29 N, c: -54.2469, d: -0.00872462 m^2, e: 0.00268083 m^2, f: -310.834 N, min_contraction: 0.0133333}
       max_contraction: 25%   # Festo data sheet; the seed's figure 42 stops at 20 %
       max_stretch: 3%        # the seed; Festo allows up to about 5 % pre-stretch
-      buckling: {enabled: false, stiffness: 2e4 N, collapse_force: 40 N, residual: 0.1}
+      # Buckling (seed 8.5.3, figure 82: an unpressurised tube pushed shorter "resists contraction
+      # until [it] suddenly buckle[s]"). ASSUMPTIONS, fixed before any reflex comparison was run:
+      # the DMSP-20 tube is a chloroprene hose of 20 mm inner diameter (Festo) and, we assume,
+      # 26 mm outer, E about 5 MPa. In compression its wall carries E A = 5 MPa * 2.07 cm^2 =
+      # 1.0 kN per unit of contraction beyond the free length; it collapses at the Euler load of a
+      # pinned tube, pi^2 E I / l^2 = 45 N for I = 1.46e-8 m^4 and the robot's typical 5 in muscle
+      # (26 N at 6.5 in, 70 N at 4 in: one force for all lengths is a further simplification);
+      # once buckled a tenth of it remains. The tensioning_reflex scenario also runs the collapse
+      # force halved and doubled.
+      buckling: {enabled: true, stiffness: 1.0e3 N, collapse_force: 45 N, residual: 0.1}
       fitting_volume: 2 cm^3
       note: "Festo DMSP-20; a, b and sarosi fitted to Martens and Boblan (2017), appendix A1"
   valves:

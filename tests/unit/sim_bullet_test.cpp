@@ -191,10 +191,10 @@ TEST(RobotDynamics, MassesAxesAndAssumptionsOfRobotV) {
   EXPECT_EQ(rd.links.size(), 24u);
   EXPECT_NEAR(rd.total_mass(), m.total_mass, 1e-9);
   EXPECT_GT(rd.body_mass, 0.5 * m.total_mass);
-  // Table 8 gives no inertia for three segments: exactly those are rods.
+  // Table 8 gives no inertia for two segments (the front and middle tibiae): exactly those are rods.
   int assumed = 0;
   for (const auto& l : rd.links) assumed += l.inertia_assumed;
-  EXPECT_EQ(assumed, 2 * 3);
+  EXPECT_EQ(assumed, 2 * 2);
   // Left legs mirror the right: same masses, mirrored pivots.
   for (int i = 0; i < 12; ++i) {
     const auto& r = rd.links[static_cast<std::size_t>(i)];

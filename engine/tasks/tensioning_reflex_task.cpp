@@ -1,0 +1,197 @@
+// The tensioning reflex against buckling in air walking (seed section 8.5.3, figures 82-86): the
+// same scenario runs without and with the reflex from the same initial state, at the buckling
+// model's collapse force and at each further scale of it the scenario asks for, and the leg's
+// joint-angle and foot-position errors are compared. The seed: with the reflex "all RF joint
+// errors and the foot error shrink".
+#include <fmt/format.h>
+
+#include <numbers>
+
+#include "analysis/walking_metrics.h"
+#include "analysis/walking_trace.h"
+#include "assemble/controller_run.h"
+#include "assemble/gait_plan.h"
+#include "common/atomic_file.h"
+#include "common/errors.h"
+#include "record/columns_csv.h"
+#include "tasks/figure_formats.h"
+#include "tasks/task.h"
+
+namespace blaberus::tasks {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+struct ReflexRun {
+  double scale = 1;
+  bool reflex = false;
+  std::string status;
+  nlohmann::json metrics;
+  analysis::WalkingTrace trace;
+};
+
+// The scenario with the reflex switched and every muscle type's collapse force scaled.
+dsl::LoadedScenario variant(const dsl::LoadedScenario& loaded, bool reflex, double scale) {
+  dsl::LoadedScenario v = loaded;
+  v.scenario.pneumatics.tensioning_reflex = reflex;
+  for (auto& [name, type] : v.scenario.robot.pneumatics->muscle_types) type.buckling.collapse_force.si *= scale;
+  return v;
+}
+
+ReflexRun run_one(TaskContext& ctx, bool reflex, double scale) {
+  const auto v = variant(ctx.loaded, reflex, scale);
+  const auto plan = assemble::plan_gait(v, ctx.model);
+  record::SignalRegistry registry;
+  const auto& s = v.scenario;
+  const int decimation = static_cast<int>(std::llround(s.gait.control_rate.si / s.gait.log_rate.si));
+  assemble::ControllerRun run(v, ctx.model, plan, registry, {decimation, walking_analysed_signals(), {}, s.output.signals});
+  const auto result = run.run({.duration = s.walking.duration.si,
+                               .duration_key = "walking.duration",
+                               .stop = &ctx.stop,
+                               .progress = &ctx.progress,
+                               .progress_label = fmt::format("{} reflex, collapse x{:g}", reflex ? "with" : "without", scale)});
+  ReflexRun r;
+  r.scale = scale;
+  r.reflex = reflex;
+  r.status = std::string(seam::to_string(result.status));
+  r.trace = analysis::walking_trace_from_signals(run.memory(), run.rig().plant().layout(), run.rig().feet_meet_ground());
+  r.trace.settle = s.walking.settle.si;
+  r.trace.cycle_period = s.gait.generator == dsl::GaitGenerator::Tripod ? s.gait.tripod.period.si : 0.0;
+  r.metrics = analysis::walking_metrics(r.trace);
+  if (result.status == seam::RunStatus::Faulted)
+    throw RunError(fmt::format("tensioning_reflex: the run {} the reflex at collapse x{:g} did not finish: {}", reflex ? "with" : "without", scale,
+                               result.summary()));
+  return r;
+}
+
+double json_number(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
+
+}  // namespace
+
+void validate_tensioning_reflex(const dsl::LoadedScenario& loaded, const model::Model& model) {
+  const auto& s = loaded.scenario;
+  auto bad = [&](const std::string& key, const std::string& what, const std::string& fix) {
+    throw InputError(dsl::source_of(loaded, key), key, what, fix);
+  };
+  if (!s.robot.pneumatics) bad("robot", "the robot file has no pneumatics: there is no reflex to compare", "use robots/robot5.yaml");
+  if (s.walking.mode != dsl::WalkingMode::Air) bad("walking.mode", "the reflex comparison is air walking (seed figures 83-86)", "walking: {mode: air}");
+  if (s.tensioning_reflex.collapse_scales.empty()) bad("tensioning_reflex.collapse_scales", "no collapse-force scale to run", "collapse_scales: [1]");
+  if (!model.find_leg(s.tensioning_reflex.leg)) bad("tensioning_reflex.leg", "no leg named '" + s.tensioning_reflex.leg + "'", "RF, RM, RR, LF, LM or LR");
+  bool buckles = false;
+  for (const auto& [name, t] : s.robot.pneumatics->muscle_types) buckles |= t.buckling.enabled;
+  if (!buckles)
+    bad("robot.pneumatics.muscle_types", "no muscle type has buckling enabled: the reflex guards against buckling",
+        "buckling: {enabled: true, ...} in the muscle type");
+  validate_walking(loaded, model);
+}
+
+bool run_tensioning_reflex(TaskContext& ctx) {
+  const auto& s = ctx.loaded.scenario;
+  const auto& cfg = s.tensioning_reflex;
+  const std::string& leg = cfg.leg;
+  std::vector<ReflexRun> runs;
+  for (const double scale : cfg.collapse_scales)
+    for (const bool reflex : {false, true}) {
+      runs.push_back(run_one(ctx, reflex, scale));
+      if (ctx.stop) return false;
+    }
+  ctx.progress.finish();
+
+  // Per scale: the leg's mean absolute joint errors and mean foot error, without and with.
+  const auto& joints0 = runs.front().metrics["joints"];
+  std::vector<std::string> joint_names;
+  for (auto it = joints0.begin(); it != joints0.end(); ++it)
+    if (it.value().value("leg", "") == leg) joint_names.push_back(it.key());
+  nlohmann::json out = {{"leg", leg}, {"runs", nlohmann::json::array()}, {"by_collapse_scale", nlohmann::json::array()}};
+  record::Table table;
+  table.title = fmt::format("{} tracking without and with the tensioning reflex (mean absolute error after {:g} s)", leg, s.walking.settle.si);
+  table.header = {"collapse force"};
+  table.header.push_back("reflex");
+  for (const auto& j : joint_names) table.header.push_back(j.substr(j.find('.') + 1) + " [deg]");
+  table.header.push_back("foot [in]");
+  double base_collapse = 0;
+  for (const auto& [name, t] : s.robot.pneumatics->muscle_types) base_collapse = std::max(base_collapse, t.buckling.collapse_force.si);
+  std::vector<record::Metric> metrics;
+  for (const auto& r : runs) {
+    nlohmann::json j = {{"collapse_scale", r.scale}, {"reflex", r.reflex}, {"status", r.status}, {"joints_mean_abs_deg", nlohmann::json::object()}};
+    std::vector<std::string> row{fmt::format("{:g} N (x{:g})", base_collapse * r.scale, r.scale), r.reflex ? "with" : "without"};
+    for (const auto& name : joint_names) {
+      const double e = json_number(r.metrics["joints"][name]["mean_abs_deg"]);
+      j["joints_mean_abs_deg"][name] = e;
+      row.push_back(fmt::format("{:.2f}", e));
+    }
+    const double foot = json_number(r.metrics["feet"][leg]["mean_norm_in"]);
+    j["foot_mean_in"] = foot;
+    row.push_back(fmt::format("{:.3f}", foot));
+    table.rows.push_back(std::move(row));
+    out["runs"].push_back(j);
+  }
+  for (std::size_t i = 0; i + 1 < runs.size(); i += 2) {
+    const auto& off = out["runs"][i];
+    const auto& on = out["runs"][i + 1];
+    nlohmann::json c = {{"collapse_scale", runs[i].scale}, {"joint_error_ratio", nlohmann::json::object()}};
+    int shrunk = 0;
+    for (const auto& name : joint_names) {
+      const double ratio = on["joints_mean_abs_deg"][name].get<double>() / off["joints_mean_abs_deg"][name].get<double>();
+      c["joint_error_ratio"][name] = ratio;
+      shrunk += ratio < 1.0;
+    }
+    c["joints_improved"] = shrunk;
+    c["joints"] = joint_names.size();
+    c["foot_error_ratio"] = on["foot_mean_in"].get<double>() / off["foot_mean_in"].get<double>();
+    const std::string at = fmt::format("collapse x{:g}", runs[i].scale);
+    metrics.push_back({fmt::format("{} joints whose error shrinks with the reflex, {}", leg, at), static_cast<double>(shrunk), "",
+                       fmt::format("all {} (figs. 83-86)", joint_names.size())});
+    metrics.push_back({fmt::format("{} foot error with / without the reflex, {}", leg, at), c["foot_error_ratio"].get<double>(), "", "below 1"});
+    out["by_collapse_scale"].push_back(c);
+  }
+  write_file_atomic(ctx.run.file("reflex_comparison.json"), out.dump(2) + "\n");
+  ctx.run.write_metrics(metrics);
+
+  // The leg's joints at the first scale, desired and both runs (like figures 83-86).
+  const auto& a = runs[0].trace;
+  const auto& b = runs[1].trace;
+  plot::MultiFigure fig;
+  fig.title = fmt::format("{} joint angles without and with the tensioning reflex (collapse x{:g}; seed figures 83-86)", leg, runs[0].scale);
+  fig.share_x = true;
+  std::vector<std::string> header{"t [s]"};
+  std::vector<std::vector<double>> columns{a.t};
+  for (std::size_t j = 0; j < a.joint_names.size(); ++j) {
+    if (std::find(joint_names.begin(), joint_names.end(), a.joint_names[j]) == joint_names.end()) continue;
+    auto deg = [](std::vector<double> v) {
+      for (auto& x : v) x *= kDeg;
+      return v;
+    };
+    plot::Figure f;
+    f.xlabel = "time [s]";
+    f.ylabel = a.joint_names[j].substr(a.joint_names[j].find('.') + 1) + " [deg]";
+    f.series = {{"desired", a.t, deg(a.q_des[j]), plot::Series::Line, 1}, {"without reflex", a.t, deg(a.q[j]), plot::Series::Line, 0},
+                {"with reflex", b.t, deg(b.q[j]), plot::Series::Line, 2}};
+    fig.panels.push_back(std::move(f));
+    for (const auto& [label, col] : {std::pair{"desired", &a.q_des[j]}, std::pair{"without_reflex", &a.q[j]}, std::pair{"with_reflex", &b.q[j]}}) {
+      header.push_back(fmt::format("{}_{} [deg]", a.joint_names[j], label));
+      columns.push_back(deg(*col));
+    }
+  }
+  plot::save_figure(fig, ctx.run.figures_dir() / ("reflex_joint_angles_" + leg), figure_formats(s.output));
+  std::vector<const std::vector<double>*> cols;
+  for (const auto& c : columns) cols.push_back(&c);
+  record::write_columns_csv(ctx.run.file("reflex_joint_angles.csv"), header, cols);
+
+  record::Report rep;
+  rep.title = "Tensioning reflex: " + s.name;
+  rep.summary = fmt::format(
+      "Air walking run {} times from the same initial state: without and with the tensioning reflex at each collapse-force scale of the "
+      "buckling model. The reflex adds to each line the offline minimum pressure that keeps its muscles from being pushed shorter than "
+      "their free length at the measured joint angle. Per-run numbers: reflex_comparison.json; the figure's data: reflex_joint_angles.csv.",
+      runs.size());
+  rep.facts = {{"task", fmt::format("tensioning_reflex, {} air walking runs of {:g} s (metrics after {:g} s)", runs.size(), s.walking.duration.si,
+                                    s.walking.settle.si)}};
+  rep.metrics = metrics;
+  rep.tables = {table};
+  rep.figures = {"figures/reflex_joint_angles_" + leg + ".png"};
+  ctx.run.write_report(rep);
+  return true;
+}
+
+}  // namespace blaberus::tasks

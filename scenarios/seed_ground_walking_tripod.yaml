@@ -1,0 +1,8 @@
+# Ground walking with the pre-planned tripod, seed-faithful preset (scenarios/presets/seed.yaml): the
+# seed's P control, eq. 40 muscles, switching valves and spring-damper ground, beside the
+# improved preset of ground_walking_tripod.yaml. The README's results table puts the two side by side.
+#   blaberus run scenarios/seed_ground_walking_tripod.yaml
+schema_version: 1
+extends: [ground_walking_tripod.yaml, presets/seed.yaml]
+name: seed_ground_walking_tripod
+description: Robot V ground walking, pre-planned tripod, seed-faithful preset (P control, eq. 40, switching valves, spring-damper ground).
