@@ -92,7 +92,7 @@ struct BucklingConfig {
 
 struct MuscleTypeConfig {
   Length r0;                       // eq. 40 radius at rest
-  Angle alpha0;                    // braid angle at rest: geometry (volume) and default a, b
+  Angle alpha0;                    // braid angle at rest: the default a, b only
   std::optional<double> a, b;      // eq. 40 coefficients; default 3/tan^2(alpha0), 1/sin^2(alpha0)
   std::optional<SarosiConfig> sarosi;
   double max_contraction = 0.20;   // the seed: 20 %; Festo's data sheet: 25 %
@@ -104,7 +104,7 @@ struct MuscleTypeConfig {
   template <class A>
   void visit(A& a_) {
     a_.field("r0", r0, "radius at rest (eq. 40)", {.required = true, .min = "0 m", .max = "0.5 m"});
-    a_.field("alpha0", alpha0, "braid angle at rest (eq. 39); gives the volume and the default a, b", {.required = true, .min = "1 deg", .max = "89 deg"});
+    a_.field("alpha0", alpha0, "braid angle at rest (eq. 39); gives the default a, b (the volume follows the force law)", {.required = true, .min = "1 deg", .max = "89 deg"});
     a_.field("a", a, "eq. 40 coefficient a (fitted); default 3/tan^2(alpha0)", {.min = "0"});
     a_.field("b", b, "eq. 40 coefficient b (fitted); default 1/sin^2(alpha0)", {.min = "0"});
     a_.field("sarosi", sarosi, "coefficients of the fitted exponential force model");

@@ -27,8 +27,6 @@ MuscleType make_muscle_type(const std::string& name, const dsl::MuscleTypeConfig
   m.collapse_force = c.buckling.collapse_force.si;
   m.residual = c.buckling.residual;
   m.fitting_volume = c.fitting_volume.si;
-  m.cos2_alpha0 = std::cos(m.alpha0) * std::cos(m.alpha0);
-  m.sin2_alpha0 = s * s;
   return m;
 }
 
@@ -82,27 +80,102 @@ double muscle_force(const MuscleType& m, ForceModelKind kind, double p_gauge, do
   return f > 0.0 ? f : compression_force(m, kind, p_gauge, h);
 }
 
+ForceTerms force_terms(const MuscleType& m, ForceModelKind kind, double h) {
+  if (kind == ForceModelKind::TonduLopez) return {tondu_lopez_force(m, 1.0, h), 0.0};
+  const auto& s = m.sarosi;
+  h = std::max(h, s.h_min);
+  const double ex = std::exp(s.c * h);
+  return {s.a * ex + s.d * h + s.e, s.b * ex + s.f};
+}
+
 double pressure_for_tension(const MuscleType& m, ForceModelKind kind, double tension, double h) {
-  // Both models are affine in p: F = p * slope + offset (eq. 40 has no offset).
-  double slope = 0.0, offset = 0.0;
-  if (kind == ForceModelKind::TonduLopez) {
-    slope = tondu_lopez_force(m, 1.0, h);
-  } else {
-    const auto& s = m.sarosi;
-    h = std::max(h, s.h_min);
-    const double ex = std::exp(s.c * h);
-    slope = s.a * ex + s.d * h + s.e;
-    offset = s.b * ex + s.f;
-  }
+  const auto [slope, offset] = force_terms(m, kind, h);
   if (slope <= 0.0) return std::numeric_limits<double>::infinity();
   return std::max(0.0, (tension - offset) / slope);
 }
 
-double muscle_volume(const MuscleType& m, double l0, double h) {
-  const double g = 1.0 - h;
-  const double inner = std::max(1e-6, 1.0 - m.cos2_alpha0 * g * g);
-  const double r2 = m.r0 * m.r0 * inner / m.sin2_alpha0;
-  return std::numbers::pi * r2 * l0 * g;
+namespace {
+
+// Where the law is evaluated: at the end stop below -max_stretch (muscle_force() does), and for
+// Sarosi at h_min below it (sarosi_force() does). Beyond max_contraction it has no air term.
+double law_floor(const MuscleType& m, ForceModelKind kind) {
+  return kind == ForceModelKind::Sarosi ? std::max(-m.max_stretch, m.sarosi.h_min) : -m.max_stretch;
+}
+
+// Antiderivatives of the area (which == true) or the offset term over the law's smooth part.
+double primitive(const MuscleType& m, ForceModelKind kind, bool area, double h) {
+  if (kind == ForceModelKind::TonduLopez) {
+    const double g = 1.0 - h;
+    return area ? std::numbers::pi * m.r0 * m.r0 * (-m.a * g * g * g / 3.0 - m.b * h) : 0.0;
+  }
+  const auto& s = m.sarosi;
+  const double ex = s.c != 0.0 ? std::expm1(s.c * h) / s.c : h;  // integral of exp(c h), 0 at h = 0
+  return area ? s.a * ex + 0.5 * s.d * h * h + s.e * h : s.b * ex + s.f * h;
+}
+
+// Where the area term has its extremum (it is monotonic on either side): eq. 40's at h = 1,
+// Sarosi's where a c exp(c h) + d = 0; +inf where there is none.
+double area_extremum(const MuscleType& m, ForceModelKind kind) {
+  if (kind == ForceModelKind::TonduLopez) return 1.0;
+  const auto& s = m.sarosi;
+  const double r = s.a * s.c != 0.0 ? -s.d / (s.a * s.c) : -1.0;
+  return r > 0.0 ? std::log(r) / s.c : std::numeric_limits<double>::infinity();
+}
+
+// Integral of max(0, area) over [x0, x1] (x0 <= x1) where the area is smooth and monotonic:
+// closed form, the sign change found by bisection.
+double positive_area_monotonic(const MuscleType& m, ForceModelKind kind, double x0, double x1) {
+  const double a0 = force_terms(m, kind, x0).area, a1 = force_terms(m, kind, x1).area;
+  if (a0 <= 0.0 && a1 <= 0.0) return 0.0;
+  if (a0 > 0.0 && a1 > 0.0) return primitive(m, kind, true, x1) - primitive(m, kind, true, x0);
+  double lo = x0, hi = x1;  // the area's sign differs at lo and hi
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    ((force_terms(m, kind, mid).area > 0.0) == (a0 > 0.0) ? lo : hi) = mid;
+  }
+  const double root = 0.5 * (lo + hi);
+  return a0 > 0.0 ? primitive(m, kind, true, root) - primitive(m, kind, true, x0)
+                  : primitive(m, kind, true, x1) - primitive(m, kind, true, root);
+}
+
+// Integral over [x0, x1] (x0 <= x1) of the term muscle_force() applies: the area's positive part
+// (area == true) or the offset, each held at law_floor() below it and zero beyond max_contraction.
+double term_integral(const MuscleType& m, ForceModelKind kind, bool area, double x0, double x1) {
+  const double lo = law_floor(m, kind), hi = m.max_contraction;
+  double sum = 0.0;
+  if (x0 < lo) {  // constant below the floor
+    const auto t = force_terms(m, kind, lo);
+    sum += (area ? std::max(0.0, t.area) : t.offset) * (std::min(x1, lo) - x0);
+  }
+  const double u = std::max(x0, lo), v = std::min(x1, hi);
+  if (u < v) {
+    if (!area) {
+      sum += primitive(m, kind, false, v) - primitive(m, kind, false, u);
+    } else {
+      const double e = area_extremum(m, kind);
+      if (e > u && e < v) sum += positive_area_monotonic(m, kind, u, e) + positive_area_monotonic(m, kind, e, v);
+      else sum += positive_area_monotonic(m, kind, u, v);
+    }
+  }
+  return sum;
+}
+
+double signed_term_integral(const MuscleType& m, ForceModelKind kind, bool area, double h) {
+  return h >= 0.0 ? term_integral(m, kind, area, 0.0, h) : -term_integral(m, kind, area, h, 0.0);
+}
+
+}  // namespace
+
+double muscle_volume(const MuscleType& m, ForceModelKind kind, double l0, double h) {
+  // V_ref: the unstretched tube, pi r0^2 l0, at h = 0 (where eq. 39's cylinder has it too).
+  const double tube = std::numbers::pi * m.r0 * m.r0 * l0;
+  return std::max(0.01 * tube, tube + l0 * signed_term_integral(m, kind, true, h));
+}
+
+double elastic_energy(const MuscleType& m, ForceModelKind kind, double l0, double h) {
+  if (kind == ForceModelKind::TonduLopez) return 0.0;
+  return -l0 * signed_term_integral(m, kind, false, h);
 }
 
 }  // namespace blaberus::pneumatics

@@ -3,8 +3,15 @@
 // GAUGE pressures (the tube's pressure above ambient), contraction h = (l0 - l) / l0.
 //   Tondu-Lopez (seed eq. 40): F = pi r0^2 p [a (1 - h)^2 - b]
 //     (the seed prints (pi r0)^2; Tondu and Lopez's derivation, the seed's eqs. 38-39, gives
-//     pi r0^2, which is also -p dV/dl of muscle_volume() below. A fit absorbs the factor.)
+//     pi r0^2. A fit absorbs the factor.)
 //   Sarosi (fitted):           F = (a p + b) exp(c h) + d p h + e p + f
+// Both are affine in p: F = p A(h) + E(h) (force_terms()). The volume is derived from the law in
+// use (virtual work, eq. 38: -p dV/dl = p A, so dV/dh = l0 A), and the pressure-independent E
+// (Sarosi's b exp(c h) + f; eq. 40 has none) is an elastic element storing elastic_energy().
+// So the air's gauge work equals the work of the tension on the load plus that stored energy.
+// Except where Sarosi's muscle is slack with A > 0 (below its threshold pressure E < -p A): the
+// tension is zero there while the volume still follows A, and the balance holds only with the
+// law's own (negative) force; the slack muscle's volume would need its pressure, not its length.
 // muscle_force() adds what a real muscle does around the model: tension only (a slack muscle
 // pushes nothing), an end stop at the largest stretch, and optionally the seed's stiff-then-
 // buckling resistance when it is pushed shorter than its free length (section 8.5.3).
@@ -35,7 +42,6 @@ struct MuscleType {
   bool buckling = false;
   double buckling_stiffness = 2e4, collapse_force = 40, residual = 0.1;
   double fitting_volume = 2e-6;
-  double cos2_alpha0 = 0, sin2_alpha0 = 1;  // cached for muscle_volume
 };
 
 // From the robot file's description (a, b default to 3/tan^2(alpha0), 1/sin^2(alpha0)).
@@ -54,8 +60,25 @@ double muscle_force(const MuscleType& m, ForceModelKind kind, double p_gauge, do
 // pressure does (the model's force does not grow with pressure there).
 double pressure_for_tension(const MuscleType& m, ForceModelKind kind, double tension, double h);
 
-// Inner volume of one muscle of rest length l0 at contraction h (eq. 39 geometry: a cylinder of
-// radius r(h) and length l0 (1 - h)) [m^3], fittings excluded.
-double muscle_volume(const MuscleType& m, double l0, double h);
+// The law as F = p_gauge * area + offset at contraction h (Sarosi's exponential held below h_min
+// as sarosi_force() holds it): area [m^2] multiplies the pressure, offset [N] does not.
+struct ForceTerms {
+  double area = 0, offset = 0;
+};
+ForceTerms force_terms(const MuscleType& m, ForceModelKind kind, double h);
+
+// Inner volume of one muscle of rest length l0 at contraction h under force model `kind` [m^3],
+// fittings excluded: V(h) = pi r0^2 l0 + l0 * integral from 0 to h of A+(h') dh', the tube's
+// volume at rest plus what virtual work on the law's pressure term gives, so that
+// -p dV/dl = p A wherever muscle_force() pulls with that term. A+ follows muscle_force():
+// max(0, A) (no volume change where the term would push: the muscle is slack), A at the end stop
+// below -max_stretch (the stop's spring is outside the air), zero beyond max_contraction. So V
+// never falls as h grows. Far past the end stop it is floored at 1 % of the tube volume.
+// With a, b defaulted from alpha0 the Tondu-Lopez volume is eq. 39's cylinder.
+double muscle_volume(const MuscleType& m, ForceModelKind kind, double l0, double h);
+// Energy stored in the law's pressure-independent term [J], zero at h = 0: U = -l0 * integral of
+// E dh' (dU = E dl), with the same clamps as the volume (E held at the end stop, none beyond
+// max_contraction). Zero for Tondu-Lopez.
+double elastic_energy(const MuscleType& m, ForceModelKind kind, double l0, double h);
 
 }  // namespace blaberus::pneumatics

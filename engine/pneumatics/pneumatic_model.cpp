@@ -70,6 +70,13 @@ PneumaticModel compile_pneumatics(const dsl::PneumaticsConfig& cfg, const model:
     if (force_model == dsl::ForceModelKind::Sarosi && !t.sarosi)
       c.error("robot.pneumatics.muscle_types." + name, "the run uses the sarosi force model but muscle type '" + name + "' has no sarosi coefficients",
               "fit them with `blaberus pneumatics fit`");
+    // The volume follows the law's pressure term (force_model.h); at the largest stretch it
+    // must still be a volume, not muscle_volume()'s floor (1 % of the tube, per metre: l0 = 1).
+    else if (const auto& mt = pm.types.back(); muscle_volume(mt, force_model, 1.0, -mt.max_stretch) <= 0.0101 * std::numbers::pi * mt.r0 * mt.r0)
+      c.error("robot.pneumatics.muscle_types." + name,
+              "the " + std::string(dsl::enum_name(force_model)) + " law's pressure term leaves muscle type '" + name +
+                  "' no volume at its largest stretch",
+              "check the fitted coefficients and max_stretch");
   }
   auto type_index = [&](const std::string& name) {
     auto it = std::find(type_names.begin(), type_names.end(), name);

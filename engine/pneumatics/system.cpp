@@ -24,7 +24,7 @@ double line_geometry(const PneumaticModel& pm, const PressureLine& line, const d
       lever_out[si++] = sp.efficiency * sp.mirror * sp.shortening * sp.moment_arm * std::cos(a);
     }
     h_out[mi++] = h;
-    v += muscle_volume(pm.types[static_cast<std::size_t>(m.type)], m.l0, h);
+    v += muscle_volume(pm.types[static_cast<std::size_t>(m.type)], pm.force_model, m.l0, h);
   }
   return v;
 }
@@ -46,7 +46,8 @@ void torques_from_state(const PneumaticModel& pm, const PneumaticState& s, doubl
 
 double line_volume(const PneumaticModel& pm, const PressureLine& line, const double* q) {
   double v = line.dead_volume;
-  for (const auto& m : line.muscles) v += muscle_volume(pm.types[static_cast<std::size_t>(m.type)], m.l0, muscle_contraction(m, q));
+  for (const auto& m : line.muscles)
+    v += muscle_volume(pm.types[static_cast<std::size_t>(m.type)], pm.force_model, m.l0, muscle_contraction(m, q));
   return v;
 }
 
@@ -67,7 +68,9 @@ ChamberFlow step_chamber(Chamber& c, double v_new, const std::array<double, 2>& 
   const double n = gas.polytropic_exponent, T = gas.temperature;
   // Pressure after the volume change alone (closed chamber: p V^n constant).
   const double p_vol = v_new == c.v ? c.p : c.p * std::pow(c.v / v_new, n);
-  const double tc = c.m > 0.0 ? c.p * c.v / (c.m * kR) : T;
+  // The air flows from the state after that change: its temperature, like its pressure (the
+  // temperature before it paired p_vol with the old density and misjudged the outflow).
+  const double tc = c.m > 0.0 ? p_vol * v_new / (c.m * kR) : T;
   ChamberFlow f;
   if (open[0] > 0.0) {
     f.in = open[0] * mass_flow(gas.flow, supply, T, p_vol, tc) * dt;
@@ -183,8 +186,10 @@ void step(const PneumaticModel& pm, const PneumaticOptions& opt, PneumaticState&
     s.supply_pressure += kR * T * (reg - drawn) / pm.supply.line_volume;
     s.supply_pressure = std::clamp(s.supply_pressure, pm.atmosphere, pm.supply.regulator_absolute);
     s.supply_flow = reg / dt;
+    s.supply_mass += reg;
   } else {
     s.supply_flow = drawn / dt;
+    s.supply_mass += drawn;
   }
   s.t += dt;
 }

@@ -41,6 +41,7 @@ struct PneumaticState {
   std::vector<LineState> lines;
   double supply_pressure = 0;  // [Pa, absolute], what the inlet valves see
   double supply_flow = 0;      // through the regulator, last substep [kg/s]
+  double supply_mass = 0;      // through the regulator since initial_state, every substep summed [kg]
   std::uint64_t interlock_conflicts = 0;  // commands asking inlet and outlet of one line open together
   std::uint64_t interlock_deferrals = 0;  // openings held back while the other valve was still open
   std::vector<InterlockEvent> interlock_log;  // the first kInterlockLogSize conflicts
@@ -84,7 +85,8 @@ void update_chamber(Chamber& c, double v_new, double dm, double t_in, double n);
 
 // One substep of a chamber between the supply and the atmosphere: the volume change to v_new,
 // then the air through the open fractions of its inlet and outlet (`open`: inlet, outlet in
-// [0, 1]); an explicit step never carries it past the supply pressure or below atmospheric.
+// [0, 1]) at the pressure and temperature after the volume change; an explicit step never
+// carries it past the supply pressure or below atmospheric.
 // Every pressure line takes this step, and so does the actuator rig's single muscle.
 struct ChamberGas {
   FlowLaw flow;

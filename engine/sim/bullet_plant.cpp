@@ -124,8 +124,9 @@ seam::Ticks BulletPlant::do_advance(seam::Ticks n) {
       o_.mode == BodyMode::Supported ? Eigen::Vector3d(0, 0, o_.support_fraction * world_->dynamics().total_mass() * g) : Eigen::Vector3d::Zero();
   for (seam::Ticks k = 0; k < n; ++k) {
     if (pm_) {
+      const double drawn_before = ps_.supply_mass;  // summed over every substep, not the last one's flow
       pneumatics::advance(*pm_, o_.pneumatic, ps_, q_, qdot_, dt, tau_pneu_);
-      air_used_ += ps_.supply_flow * dt;
+      air_used_ += ps_.supply_mass - drawn_before;
     }
     for (std::size_t j = 0; j < q_.size(); ++j)
       tau_[j] = (torque_mode_[j] || !pm_ ? torque_cmd_[j] : tau_pneu_[j]) - o_.joint_damping * qdot_[j];

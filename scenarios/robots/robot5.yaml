@@ -211,7 +211,7 @@ pneumatics:
   muscle_types:
     dmsp20:
       r0: 10 mm
-      alpha0: 22 deg       # ASSUMPTION: braid angle at rest; sets the volume (eq. 39) only
+      alpha0: 22 deg       # ASSUMPTION: braid angle at rest; only defaults a, b (given below, so unused here): the volume follows the force law
       # `blaberus pneumatics fit` (in-sample / leave-one-pressure-out RMSE: Tondu-Lopez 94.1 / 106.2 N,
       # Sarosi 6.3 / 6.5 N over the 36 measured points)
       a: 18.6854

@@ -1,5 +1,6 @@
 // Muscle force models: eq. 40 against its analytic values, the Sarosi form, slack, end stop,
-// buckling, the free length, the inverse used by the tensioning reflex, and the volume.
+// buckling, the free length, the inverse used by the tensioning reflex, and the volume derived
+// from each law.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -140,16 +141,54 @@ TEST(PressureForTension, InvertsBothModels) {
   EXPECT_TRUE(std::isinf(pressure_for_tension(m, K::TonduLopez, 10.0, 0.5)));
 }
 
-TEST(Volume, CylinderAtRestAndShrinkingLength) {
+TEST(Volume, IsEq39sCylinderWhereAAndBFollowTheBraidAngle) {
+  // festo20() leaves a, b to their alpha0 defaults: then eq. 40 is eq. 39's virtual work and the
+  // volume derived from it must be eq. 39's cylinder, r^2 = r0^2 (1 - cos^2 a0 (1 - h)^2) / sin^2 a0.
   const auto m = festo20();
-  EXPECT_NEAR(muscle_volume(m, 0.2, 0.0), kPi * 0.01 * 0.01 * 0.2, 1e-15);
-  // Contracting widens the tube faster than it shortens: the volume grows (eq. 39).
-  EXPECT_GT(muscle_volume(m, 0.2, 0.1), muscle_volume(m, 0.2, 0.0));
-  // Eq. 40 is eq. 38's virtual work on this volume: F = -p dV/dl, with pi r0^2 in front (the
-  // seed prints (pi r0)^2, a factor pi off its own derivation; see force_model.h).
-  const double dh = 1e-6, l0 = 0.2;
-  const double dv_dl = (muscle_volume(m, l0, dh) - muscle_volume(m, l0, -dh)) / (-2 * dh * l0);
-  EXPECT_NEAR(-1e5 * dv_dl, muscle_force(m, K::TonduLopez, 1e5, 0.0), 1e-3 * muscle_force(m, K::TonduLopez, 1e5, 0.0));
+  const double l0 = 0.2, a0 = 22 * kPi / 180, c2 = std::pow(std::cos(a0), 2), s2 = std::pow(std::sin(a0), 2);
+  for (double h = -m.max_stretch; h <= m.max_contraction + 1e-12; h += 0.01) {
+    const double g = 1 - h;
+    const double cylinder = kPi * 0.01 * 0.01 * (1 - c2 * g * g) / s2 * l0 * g;
+    EXPECT_NEAR(muscle_volume(m, K::TonduLopez, l0, h), cylinder, 1e-12 * cylinder) << h;
+  }
+  EXPECT_EQ(elastic_energy(m, K::TonduLopez, l0, 0.1), 0.0);
+}
+
+TEST(Volume, VirtualWorkGivesEachLawsPressureTerm) {
+  // -p dV/dl = p A(h) and dU/dl = E(h) for both laws, from the tube's volume at rest; the volume
+  // grows with contraction and stays positive over the stroke.
+  auto m = festo20();
+  m.a = 18.7;  // a fit (the shipped one is close): no longer the braid angle's a, b
+  m.b = 11.0;
+  m.sarosi.h_min = 0.0133;
+  const double l0 = 0.15, dh = 1e-6;
+  for (const auto k : {K::TonduLopez, K::Sarosi}) {
+    EXPECT_NEAR(muscle_volume(m, k, l0, 0.0), kPi * 0.01 * 0.01 * l0, 1e-15);
+    double last = 0;
+    for (double h = -m.max_stretch + 2 * dh; h < m.max_contraction - 2 * dh; h += 0.0037) {
+      const auto t = force_terms(m, k, h);
+      const double dv_dh = (muscle_volume(m, k, l0, h + dh) - muscle_volume(m, k, l0, h - dh)) / (2 * dh);
+      EXPECT_NEAR(dv_dh / l0, std::max(0.0, t.area), 1e-6 * std::abs(t.area) + 1e-12) << h;
+      const double du_dl = (elastic_energy(m, k, l0, h + dh) - elastic_energy(m, k, l0, h - dh)) / (-2 * dh * l0);
+      EXPECT_NEAR(du_dl, t.offset, 1e-6 * std::abs(t.offset) + 1e-9) << h;
+      const double v = muscle_volume(m, k, l0, h);
+      EXPECT_GT(v, 0.0);
+      EXPECT_GE(v, last);
+      last = v;
+    }
+  }
+  // Eq. 40 with these a, b pulls at no pressure beyond 1 - sqrt(b/a) (23 %): the slack muscle's
+  // volume stays put there, and beyond max_contraction for either law.
+  const double h_free = 1 - std::sqrt(m.b / m.a);
+  EXPECT_DOUBLE_EQ(muscle_volume(m, K::TonduLopez, l0, h_free + 0.005), muscle_volume(m, K::TonduLopez, l0, m.max_contraction));
+  EXPECT_GT(muscle_volume(m, K::TonduLopez, l0, h_free - 0.005), muscle_volume(m, K::TonduLopez, l0, h_free - 0.01));
+  for (const auto k : {K::TonduLopez, K::Sarosi})
+    EXPECT_DOUBLE_EQ(muscle_volume(m, k, l0, m.max_contraction + 0.05), muscle_volume(m, k, l0, m.max_contraction));
+  // Past the end stop the law is held at the stop, and so is the volume's slope.
+  for (const auto k : {K::TonduLopez, K::Sarosi}) {
+    const double s = m.max_stretch, slope = force_terms(m, k, -s).area * l0;
+    EXPECT_NEAR(muscle_volume(m, k, l0, -s - 0.01), muscle_volume(m, k, l0, -s) - 0.01 * slope, 1e-12);
+  }
 }
 
 }  // namespace

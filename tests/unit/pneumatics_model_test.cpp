@@ -53,7 +53,7 @@ TEST(PneumaticModel, TwoMusclesOnOneLineShareItsPressureAndAddTheirTorque) {
   EXPECT_LT(tau[static_cast<std::size_t>(j)] * pm.joints[static_cast<std::size_t>(j)].flexion, 0.0);  // extension
   // the line's volume holds both muscles
   EXPECT_NEAR(line_volume(pm, ext, q.data()),
-              ext.dead_volume + 2 * muscle_volume(pm.types[0], m.l0, muscle_contraction(m, q.data())), 1e-15);
+              ext.dead_volume + 2 * muscle_volume(pm.types[0], pm.force_model, m.l0, muscle_contraction(m, q.data())), 1e-15);
 }
 
 void add_two_joint_muscle(dsl::RobotConfig& c) {
