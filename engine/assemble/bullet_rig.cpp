@@ -26,7 +26,13 @@ sim::BulletWorldOptions world_options(const dsl::DynamicsConfig& d) {
   o.joint_limits = d.joint_limits;
   o.foot_radius = d.feet.active().radius.si;
   o.foot_friction = d.feet.active().friction;
-  o.feet_collide = d.ground.model == dsl::GroundModelKind::Bullet;
+  if (d.ground.model == dsl::GroundModelKind::SpringDamper) {
+    const sim::SeedGround g = sim::seed_ground(d.ground, d.feet.active().friction);
+    o.foot_stiffness = g.stiffness;
+    o.foot_damping = g.damping;
+    o.foot_friction = g.friction;
+    o.friction_cone = true;
+  }
   o.segment_radius = d.segment_radius.si;
   o.segment_friction = d.segment_friction;
   return o;
@@ -141,7 +147,7 @@ void validate_bullet_rig(const dsl::LoadedScenario& loaded, const model::Model& 
   (void)sim::robot_dynamics(model, &loaded.sources);
   (void)scenario_pneumatics(loaded, model, false);
   const auto& d = loaded.scenario.dynamics;
-  sim::validate_ground_model(d.ground, dsl::source_of(loaded, "dynamics.ground"));
+  sim::validate_ground_model(d.ground, d.feet.active().friction, dsl::source_of(loaded, "dynamics.ground"));
   (void)sim::Terrain::from_config(d.terrain, dsl::path_from_key(loaded, "dynamics.terrain.file", ".").parent_path(),
                                   dsl::source_of(loaded, "dynamics.terrain"));
 }
@@ -161,15 +167,6 @@ std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, co
   o.joint_damping = d.joint_damping.si;
   o.pneumatic = scenario_pneumatic_options(s);
   o.limits = {d.divergence.max_joint_velocity.si, d.divergence.max_kinetic_energy.si};
-  r->foot_state.assign(model.legs.size(), {});
-  if (d.ground.model == dsl::GroundModelKind::SpringDamper) {
-    const dsl::GroundModelConfig ground = d.ground;
-    o.foot_ground = [r, ground](int leg, const Eigen::Vector3d& p, const Eigen::Vector3d& v, bool& touching) {
-      const auto f = sim::foot_contact(ground, r->terrain, p, v, r->foot_state[static_cast<std::size_t>(leg)]);
-      touching = f.touching;
-      return f.force;
-    };
-  }
   if (d.sensors.enabled) {
     std::vector<std::pair<double, double>> ranges;
     for (const auto& leg : model.legs)

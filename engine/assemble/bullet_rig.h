@@ -26,7 +26,6 @@ class BulletRig final : public PlantRig {
   const pneumatics::PneumaticModel* pneumatics = nullptr;  // the run's; null: the plant takes torques only
   sim::Terrain terrain;
   std::unique_ptr<sim::SensorModel> sensors;
-  std::vector<sim::FootContactState> foot_state;
   std::vector<sim::GroundPiece> ground;  // the terrain's Bullet shapes as the world takes them
   std::unique_ptr<sim::BulletPlant> bullet;
   dsl::WalkingMode mode = dsl::WalkingMode::Ground;

@@ -5,6 +5,7 @@
 // LinearGroundContactModel (linear springs, viscous dampers and Coulomb friction at point feet).
 // sim/terrain.h and sim/foot_ground_contact.h turn these into geometry and forces.
 #include <array>
+#include <optional>
 #include <string>
 
 #include "dsl/archive.h"
@@ -52,27 +53,27 @@ struct EnumNames<GroundModelKind> {
   static constexpr std::array names{std::pair{GroundModelKind::Bullet, "bullet"}, std::pair{GroundModelKind::SpringDamper, "spring_damper"}};
 };
 
-// Defaults: a third of the seed's 33 lb robot (49 N, a tripod's share) sinks a 20 kN/m foot
-// spring by 2.5 mm. The force is applied explicitly once per physics step, and what it first
-// acts on is a 0.1 kg tibia: damping b is stable only while b dt / m < 2, so 50 N s/m (0.5 at a
-// 1 ms step; near-critical 600 N s/m diverges within 15 ms, measured).
+// The seed's ground (spring_damper) as Bullet's compliant contact at the foot spheres, which the
+// solver integrates implicitly (sim/bullet_world.h), so damping near critical is stable at a 1 ms
+// step. Defaults, assumptions (the seed's thesis reference is not available): a plastic tube foot
+// on a hard lab floor, where the compliance is the foot's and the leg's, not the floor's.
+// Stiffness: a tripod carries the 33 lb robot on three feet, 49 N each, which sinks 20 kN/m by
+// 2.5 mm, a few millimetres. Damping: 450 N s/m is a damping ratio of 0.71 for that 5 kg share
+// (critical 2 sqrt(k m) = 632 N s/m; a drop then rebounds at about 4 % of its speed) and overdamps
+// the light foot itself (0.1 kg: critical 89 N s/m), so a foot does not bounce at touchdown.
+// Friction: one Coulomb coefficient (Bullet's), the foot's own (dynamics.feet.<type>.friction:
+// tube 0.9, claw 0.35) unless set here.
 struct GroundModelConfig {
   GroundModelKind model = GroundModelKind::Bullet;
   Stiffness stiffness{2e4};
-  Damping damping{50};
-  Stiffness tangential_stiffness{2e4};
-  Damping tangential_damping{50};
-  double static_friction = 0.8;
-  double kinetic_friction = 0.6;
+  Damping damping{450};
+  std::optional<double> friction;
   template <class A>
   void visit(A& a) {
-    a.field("model", model, "how feet touch the ground: bullet (Bullet's contacts and friction) | spring_damper (the seed's linear ground contact model at each foot)");
-    a.field("stiffness", stiffness, "spring_damper: normal force per penetration depth", {.min = "1 N/m", .max = "1e9 N/m"});
+    a.field("model", model, "how feet touch the ground: bullet (Bullet's rigid contacts and friction) | spring_damper (the seed's linear spring, viscous damper and Coulomb friction at each foot, integrated implicitly)");
+    a.field("stiffness", stiffness, "spring_damper: normal force per penetration depth of the foot sphere", {.min = "1 N/m", .max = "1e9 N/m"});
     a.field("damping", damping, "spring_damper: normal force per penetration rate (the ground never pulls)", {.min = "0 N*s/m", .max = "1e7 N*s/m"});
-    a.field("tangential_stiffness", tangential_stiffness, "spring_damper: sideways force per displacement from the touchdown point while the foot sticks", {.min = "1 N/m", .max = "1e9 N/m"});
-    a.field("tangential_damping", tangential_damping, "spring_damper: sideways force per sliding speed while the foot sticks", {.min = "0 N*s/m", .max = "1e7 N*s/m"});
-    a.field("static_friction", static_friction, "Coulomb coefficient a sticking foot holds up to", {.min = "0", .max = "10"});
-    a.field("kinetic_friction", kinetic_friction, "Coulomb coefficient of a sliding foot (at most static_friction)", {.min = "0", .max = "10"});
+    a.field("friction", friction, "spring_damper: Coulomb coefficient (a foot sticks while its sideways force is within friction * normal force, else slides against that); default the foot's (dynamics.feet.<type>.friction)", {.min = "0", .max = "10"});
   }
 };
 

@@ -38,10 +38,6 @@ BulletPlant::BulletPlant(const model::Model& model, const pneumatics::PneumaticM
   torque_cmd_.assign(n, 0.0);
   torque_mode_.assign(n, 0);
   duties_.assign(4 * n, 0.0);
-  foot_force_.assign(rd.feet.size(), Eigen::Vector3d::Zero());
-  foot_prev_.assign(rd.feet.size(), Eigen::Vector3d::Zero());
-  foot_touch_ext_.assign(rd.feet.size(), 0);
-  foot_load_ext_.assign(rd.feet.size(), 0.0);
   com_prev_.assign(n, Eigen::Vector3d::Zero());
   do_reset();
 }
@@ -68,7 +64,6 @@ void BulletPlant::do_reset() {
   std::fill(duties_.begin(), duties_.end(), 0.0);
   std::fill(torque_mode_.begin(), torque_mode_.end(), 0);
   if (pm_) ps_ = pneumatics::initial_state(*pm_, q_, o_.initial_gauge);
-  for (std::size_t f = 0; f < foot_prev_.size(); ++f) foot_prev_[f] = world_->foot_position(static_cast<int>(f));
   for (std::size_t i = 0; i < n; ++i) com_prev_[i] = world_->link_com(static_cast<int>(i));
   body_prev_ = world_->body_pose().translation();
   part_on_.assign(n + 1, 0);
@@ -109,13 +104,9 @@ void BulletPlant::do_write(const seam::Commands& cmd) {
   if (pm_) pneumatics::set_duties(*pm_, ps_, duties_);
 }
 
-const std::vector<char>& BulletPlant::feet_touching() const {
-  return o_.foot_ground ? foot_touch_ext_ : world_->contacts().foot_touching;
-}
+const std::vector<char>& BulletPlant::feet_touching() const { return world_->contacts().foot_touching; }
 
-const std::vector<double>& BulletPlant::foot_normal_forces() const {
-  return o_.foot_ground ? foot_load_ext_ : world_->contacts().foot_normal_force;
-}
+const std::vector<double>& BulletPlant::foot_normal_forces() const { return world_->contacts().foot_normal_force; }
 
 seam::Ticks BulletPlant::do_advance(seam::Ticks n) {
   const double dt = clock().tick_seconds();
@@ -130,18 +121,7 @@ seam::Ticks BulletPlant::do_advance(seam::Ticks n) {
     }
     for (std::size_t j = 0; j < q_.size(); ++j)
       tau_[j] = (torque_mode_[j] || !pm_ ? torque_cmd_[j] : tau_pneu_[j]) - o_.joint_damping * qdot_[j];
-    if (o_.foot_ground) {
-      for (std::size_t f = 0; f < foot_force_.size(); ++f) {
-        const Eigen::Vector3d p = world_->foot_position(static_cast<int>(f));
-        const Eigen::Vector3d v = (p - foot_prev_[f]) / dt;
-        bool touching = false;
-        foot_force_[f] = o_.foot_ground(static_cast<int>(f), p, v, touching);
-        foot_touch_ext_[f] = touching;
-        foot_load_ext_[f] = foot_force_[f].z();
-        foot_prev_[f] = p;
-      }
-    }
-    world_->step(dt, tau_, support, o_.foot_ground ? std::span<const Eigen::Vector3d>(foot_force_) : std::span<const Eigen::Vector3d>());
+    world_->step(dt, tau_, support);
     for (std::size_t j = 0; j < q_.size(); ++j) {
       q_[j] = world_->q(static_cast<int>(j));
       qdot_[j] = world_->qdot(static_cast<int>(j));

@@ -42,9 +42,6 @@ struct BulletPlantOptions {
   Eigen::Isometry3d initial_body = Eigen::Isometry3d::Identity();
   std::vector<double> initial_gauge;                 // per pressure line [Pa, gauge]; empty: atmospheric
   DivergenceLimits limits;
-  // A ground model at the feet outside Bullet (the seed's spring-damper): world foot position and
-  // velocity in, world force on the foot out. Empty: Bullet's contacts.
-  std::function<Eigen::Vector3d(int leg, const Eigen::Vector3d& p, const Eigen::Vector3d& v, bool& touching)> foot_ground;
   // A sensor model applied to every reading (quantisation, noise, lag); dt since the last read.
   std::function<void(seam::Sensors&, double dt)> sensor_filter;
   std::function<void()> sensor_reset;
@@ -90,9 +87,6 @@ class BulletPlant : public seam::Plant {
   pneumatics::PneumaticState ps_;
   std::vector<double> q_, qdot_, tau_, tau_pneu_, torque_cmd_, duties_;
   std::vector<char> torque_mode_;
-  std::vector<Eigen::Vector3d> foot_force_, foot_prev_;
-  std::vector<char> foot_touch_ext_;  // the external ground model's readings
-  std::vector<double> foot_load_ext_;
   std::vector<char> part_on_, part_now_;  // per link + 1 (index 0: the body): last step, this step
   std::vector<seam::ContactEvent> events_;
   double air_used_ = 0;

@@ -8,6 +8,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include <algorithm>
+
 #include "common/errors.h"
 
 namespace blaberus::sim {
@@ -62,6 +64,7 @@ BulletWorld::BulletWorld(const RobotDynamics& rd, const BulletWorldOptions& opti
   auto& w = impl_->world;
   w.setGravity(btVector3(0, 0, -o_.gravity));
   w.getSolverInfo().m_numIterations = o_.solver_iterations;
+  if (o_.friction_cone) w.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
   build_multibody();
   add_colliders();
   for (const auto& g : ground) {
@@ -167,6 +170,12 @@ void BulletWorld::add_colliders() {
       }
     if (c->getNumChildShapes() == 0) continue;
     add(i, std::move(c), foot_here ? o_.foot_friction : o_.segment_friction);
+    if (foot_here && o_.foot_stiffness > 0) {
+      // Bullet adds both objects' dampings (the ground keeps its default 0.1 N s/m) and combines
+      // the stiffnesses in series (the ground's is 1e30): take the ground's share off here.
+      const double ground_damping = btCollisionObject().getContactDamping();
+      impl_->colliders.back()->setContactStiffnessAndDamping(o_.foot_stiffness, std::max(0.0, o_.foot_damping - ground_damping));
+    }
   }
 }
 

@@ -41,6 +41,17 @@ struct BulletWorldOptions {
   double segment_radius = 0.25 * 0.0254;  // collision capsules of the segments [m]
   double segment_friction = 0.5;
   double ground_friction = 1.0;      // Bullet multiplies the two surfaces' coefficients
+  // The seed's ground (sim/foot_ground_contact.h): foot_stiffness > 0 makes the foot colliders'
+  // contacts compliant. Bullet's solver sets each contact row's ERP = dt k / (dt k + c) and
+  // CFM = 1 / (dt k + c), which solves F = k depth(t + dt) + c v(t + dt): the spring and damper at
+  // the end of the step, backward Euler, stable for any k and c. The tibia's capsule shares the
+  // compliance (Bullet sets it per collider); the body and the other segments stay rigid.
+  double foot_stiffness = 0;         // [N/m]; 0: Bullet's rigid contact
+  double foot_damping = 0;           // [N s/m]
+  // Two friction directions per contact with Bullet's implicit cone: isotropic Coulomb friction.
+  // Off, Bullet's multibody solver makes one friction row per contact point, along a direction
+  // fixed by the normal (btPlaneSpace1), and a foot slides freely across it.
+  bool friction_cone = false;
 };
 
 // Contacts of the last step.

@@ -1,41 +1,29 @@
 #pragma once
-// The seed's ground model (its LinearGroundContactModel, chapter 3): a point foot meets the
-// ground through a linear spring and a viscous damper along the surface normal, and through a
-// tangential spring-damper to the point where it touched down while friction can hold it
-// (stick), or Coulomb friction against the sliding velocity when it cannot (slip).
-#include <Eigen/Core>
-
+// The seed's ground model (its LinearGroundContactModel, section 5.5): a point foot meets the
+// ground through a linear spring and a viscous damper along the surface normal and through
+// Coulomb friction. Here it is Bullet's compliant contact at each foot sphere
+// (BulletWorldOptions::foot_stiffness and friends, sim/bullet_world.h): the solver turns k and c
+// into the contact row's ERP and CFM, which makes the spring-damper force implicit in the step
+// (backward Euler), so any damping is stable at the 1 ms step; friction is Bullet's Coulomb cone
+// bounded by the solver's own normal force, one coefficient for sticking and sliding (Bullet has no
+// separate kinetic one).
 #include "common/errors.h"
 #include "dsl/terrain_config.h"
-#include "sim/terrain.h"
 
 namespace blaberus::sim {
 
-// What one foot's contact remembers between steps.
-struct FootContactState {
-  bool touching = false;
-  bool stuck = false;
-  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();  // where the foot touched down, or last slipped to
+// The ground model's numbers with their defaults filled in [SI].
+struct SeedGround {
+  double stiffness = 0;         // [N/m]
+  double damping = 0;           // [N s/m]
+  double friction = 0;
 };
 
-struct FootContactForce {
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // on the foot, world frame [N]
-  double normal = 0;                                 // its magnitude along the surface normal [N]
-  bool touching = false;                             // below the surface (the force may still be 0)
-  bool slipping = false;
-};
-
-// Foot position and velocity in world coordinates [m, m/s]; returns the ground's force on the
-// foot [N] and updates `state`. Normal: k * penetration - b * normal velocity, never pulling.
-// Tangential: -kt * (foot - anchor) - bt * sliding velocity while that stays within
-// static_friction * normal; beyond it kinetic_friction * normal against the sliding velocity,
-// with the anchor dragged along so that its spring alone would give the kinetic limit. A
-// slipping foot sticks again once the stick force falls to the kinetic limit.
-FootContactForce foot_contact(const dsl::GroundModelConfig& cfg, const Terrain& terrain, const Eigen::Vector3d& p,
-                              const Eigen::Vector3d& v, FootContactState& state);
+// `foot_friction` is the active foot's Coulomb coefficient, the friction default.
+SeedGround seed_ground(const dsl::GroundModelConfig& cfg, double foot_friction);
 
 // Throws InputError at `where` (key "dynamics.ground.<key>") for values no ground can have,
-// such as a kinetic friction above the static one.
-void validate_ground_model(const dsl::GroundModelConfig& cfg, const SourceLoc& where);
+// such as a zero stiffness or a negative damping.
+void validate_ground_model(const dsl::GroundModelConfig& cfg, double foot_friction, const SourceLoc& where);
 
 }  // namespace blaberus::sim

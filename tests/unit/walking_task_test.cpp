@@ -116,7 +116,7 @@ TEST(WalkingTask, BadInputIsRefusedWithExitCode2) {
       {"--set walking.figure_leg=XX", "walking.figure_leg"},
       {"--set dynamics.terrain.kind=heightfield --set dynamics.terrain.file=missing.csv", "missing.csv"},
       {"--set walking.mode=ground --set backend=kinematic", "walking.mode"},
-      {"--set dynamics.ground.model=spring_damper --set dynamics.ground.kinetic_friction=2", "kinetic_friction"},
+      {"--set dynamics.ground.model=spring_damper --set \"dynamics.ground.damping=-1 N*s/m\"", "dynamics.ground.damping"},
   };
   for (const auto& [sets, key] : cases) {
     const auto dir = test::fresh_temp_dir("bad");
