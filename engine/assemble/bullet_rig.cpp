@@ -7,6 +7,7 @@
 
 #include "assemble/control_period.h"
 #include "assemble/scenario_pneumatics.h"
+#include "assemble/scenario_sensors.h"
 #include "common/atomic_file.h"
 #include "common/errors.h"
 #include "kinematics/forward.h"
@@ -57,6 +58,13 @@ BulletRig::BulletRig(sim::RobotDynamics d, const pneumatics::PneumaticModel* pm,
     : dynamics(std::move(d)), pneumatics(pm), terrain(std::move(t)) {}
 
 void BulletRig::add_signals(record::SignalRegistry& registry, int d) {
+  // Ground truth for the metrics and plots only: the controller sees joint.<J>.q (the sensor
+  // model's reading) and no velocity at all.
+  for (int j = 0; j < bullet->layout().joint_count(); ++j) {
+    const std::string& jn = bullet->layout().joint_name(j);
+    q_true_.push_back(registry.add(record::joint_signal(jn, "q_true"), "rad", d, "true joint angle (before the sensor model)"));
+    qdot_true_.push_back(registry.add(record::joint_signal(jn, "velocity"), "rad/s", d, "true joint rate (Robot V measures none)"));
+  }
   if (pneumatics)
     for (const auto& line : pneumatics->lines) line_p_.push_back(registry.add(record::line_signal(line.name, "p_gauge"), "Pa", d));
   for (const auto& leg : bullet->layout().legs) contact_.push_back(registry.add(record::leg_signal(leg.name, "contact"), "1", d));
@@ -68,6 +76,11 @@ void BulletRig::add_signals(record::SignalRegistry& registry, int d) {
 }
 
 void BulletRig::set_signals(record::SignalRegistry& registry) const {
+  const auto q = bullet->joint_angles(), qdot = bullet->joint_rates();
+  for (std::size_t j = 0; j < q_true_.size(); ++j) {
+    registry.set(q_true_[j], q[j]);
+    registry.set(qdot_true_[j], qdot[j]);
+  }
   const auto pose = bullet->world().body_pose();
   const Eigen::Vector3d p = pose.translation(), rpy = roll_pitch_yaw(pose.linear());
   for (int i = 0; i < 3; ++i) {
@@ -146,6 +159,7 @@ void validate_bullet_rig(const dsl::LoadedScenario& loaded, const model::Model& 
   (void)control_ticks(loaded);
   (void)sim::robot_dynamics(model, &loaded.sources);
   (void)scenario_pneumatics(loaded, model, false);
+  if (dsl::sensors_enabled(loaded.scenario)) (void)robot_calibration(loaded, model);
   const auto& d = loaded.scenario.dynamics;
   sim::validate_ground_model(d.ground, d.feet.active().friction, dsl::source_of(loaded, "dynamics.ground"));
   (void)sim::Terrain::from_config(d.terrain, dsl::path_from_key(loaded, "dynamics.terrain.file", ".").parent_path(),
@@ -167,13 +181,8 @@ std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, co
   o.joint_damping = d.joint_damping.si;
   o.pneumatic = scenario_pneumatic_options(s);
   o.limits = {d.divergence.max_joint_velocity.si, d.divergence.max_kinetic_energy.si};
-  if (d.sensors.enabled) {
-    std::vector<std::pair<double, double>> ranges;
-    for (const auto& leg : model.legs)
-      for (const auto& rom : leg.rom) ranges.emplace_back(rom.min, rom.max);
-    // Without pneumatics no pressure is read; the full scale then only has to be valid.
-    const double full_scale = pm ? pm->supply.regulator_absolute * 1.25 : 1e6;
-    r->sensors = std::make_unique<sim::SensorModel>(d.sensors, ranges, full_scale, s.seed);
+  r->sensors = scenario_sensor_model(loaded, model, pm, true);
+  if (r->sensors) {
     o.sensor_filter = [r](seam::Sensors& sensors, double dt) { r->sensors->apply(sensors, dt); };
     o.sensor_reset = [r] { r->sensors->reset(); };
   }

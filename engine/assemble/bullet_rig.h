@@ -55,7 +55,7 @@ class BulletRig final : public PlantRig {
   nlohmann::json balance_json() const;
 
  private:
-  std::vector<record::SignalId> line_p_, contact_, load_;
+  std::vector<record::SignalId> line_p_, contact_, load_, q_true_, qdot_true_;
   std::array<record::SignalId, 6> body_;
   record::SignalId air_;
 };

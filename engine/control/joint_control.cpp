@@ -12,6 +12,7 @@ ControllerSettings make_controller(const dsl::JointControlConfig& cfg, bool tens
   c.deadband = cfg.deadband;
   c.reflex_gain = cfg.reflex_gain;
   c.reflex = tensioning_reflex;
+  c.velocity_cutoff = cfg.velocity_filter.si;
   const Gains common{cfg.gains.kp.si, cfg.gains.kd.si, cfg.gains.k_torque.si};
   c.gains.assign(pm.joints.size(), common);
   std::vector<Diagnostic> diags;
@@ -74,12 +75,14 @@ void compute_duties(const pneumatics::PneumaticModel& pm, const ControllerSettin
   }
 }
 
-void feedback_from_sensors(const seam::Sensors& sensors, const pneumatics::PneumaticModel& pm, std::span<JointFeedback> feedback) {
+void feedback_from_sensors(const seam::Sensors& sensors, const pneumatics::PneumaticModel& pm, VelocityEstimator& rates,
+                           std::span<JointFeedback> feedback) {
   for (std::size_t j = 0; j < feedback.size(); ++j) {
-    const auto& js = sensors.joint(static_cast<int>(j));
+    const int jj = static_cast<int>(j);
+    const auto& js = sensors.joint(jj);
     auto& f = feedback[j];
     f.q = js.angle.value_or(0.0);
-    f.qdot = js.velocity.value_or(0.0);
+    f.qdot = js.angle ? rates.update(jj, *js.angle, sensors.time.seconds) : rates.estimate(jj);
     f.torque = 0.0;
     f.p_gauge[0] = js.flexor_pressure ? *js.flexor_pressure - pm.atmosphere : 0.0;
     f.p_gauge[1] = js.extensor_pressure ? *js.extensor_pressure - pm.atmosphere : 0.0;
@@ -88,7 +91,6 @@ void feedback_from_sensors(const seam::Sensors& sensors, const pneumatics::Pneum
 
 seam::ControllerNeeds joint_control_needs(const ControllerSettings& c, const seam::PlantLayout& layout) {
   seam::JointSensorSet reads = seam::JointSensor::Angle;
-  if (c.kind == dsl::JointControlKind::PD) reads = reads | seam::JointSensor::Velocity;
   if (c.reflex) reads = reads | seam::kLinePressures;
   return seam::ControllerNeeds::uniform("joint control", layout, seam::CommandInterface::ValveDuty, reads);
 }

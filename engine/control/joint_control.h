@@ -4,7 +4,9 @@
 //
 // The mapping (documented once): a controller computes a signed demand u per joint,
 //   P:      u = kp (q_d - q)
-//   PD:     u = kp (q_d - q) - kd qdot
+//   PD:     u = kp (q_d - q) - kd qdot,  qdot estimated from the angle readings
+//           (control/velocity_estimator.h: a backward difference through a first-order low
+//           pass of cutoff joint_control.velocity_filter); no plant's velocity reading is used
 //   torque: u = k_torque (tau_d - tau), tau the torque the line pressures give now (eq. 44)
 // in the engine convention; s = the joint's flexion sign turns it into "more flexor" (u s > 0)
 // or "more extensor". With d = min(1, |u|) (zero inside the deadband):
@@ -18,6 +20,7 @@
 #include <span>
 #include <vector>
 
+#include "control/velocity_estimator.h"
 #include "dsl/pneumatics_config.h"
 #include "pneumatics/pneumatic_model.h"
 #include "seam/interfaces.h"
@@ -46,6 +49,7 @@ struct ControllerSettings {
   double deadband = 0.02;
   double reflex_gain = 5.0;
   bool reflex = false;
+  double velocity_cutoff = 25;  // [Hz] of the rate estimator's low pass
 };
 
 // Gains per joint from the scenario (joint_gains by name over the common gains). InputError
@@ -66,13 +70,16 @@ void apply_reflex(std::array<double, 4>& duties, const double p_gauge[2], const 
 void compute_duties(const pneumatics::PneumaticModel& pm, const ControllerSettings& c, std::span<const JointDemand> demand,
                     std::span<const JointFeedback> feedback, std::span<double> duties);
 
-// Every joint's feedback from a plant's readings: angle and rate, line pressures above
-// atmospheric; a reading that is absent counts as 0. The pneumatic torque is not measured (0):
-// torque control needs a model of it, which these controllers do not have.
-void feedback_from_sensors(const seam::Sensors& sensors, const pneumatics::PneumaticModel& pm, std::span<JointFeedback> feedback);
+// Every joint's feedback from a plant's readings: the angle, its rate from `rates` (fed each
+// present angle reading; a plant's velocity reading is ignored, Robot V has none), line pressures
+// above atmospheric; an absent angle or pressure counts as 0 (an absent angle keeps the last rate).
+// The pneumatic torque is not measured (0): torque control needs a model of it, which these
+// controllers do not have.
+void feedback_from_sensors(const seam::Sensors& sensors, const pneumatics::PneumaticModel& pm, VelocityEstimator& rates,
+                           std::span<JointFeedback> feedback);
 
-// What joint control of every joint needs of a plant: valve duties and angles everywhere, rates
-// for PD, both line pressures for the tensioning reflex.
+// What joint control of every joint needs of a plant: valve duties and angles everywhere (PD's
+// rate comes from the angles), both line pressures for the tensioning reflex.
 seam::ControllerNeeds joint_control_needs(const ControllerSettings& c, const seam::PlantLayout& layout);
 
 }  // namespace blaberus::control

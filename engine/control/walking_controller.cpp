@@ -37,9 +37,7 @@ WalkingController::WalkingController(WalkingControllerSetup setup, const seam::P
   const std::size_t nj = at(m.joint_count()), nl = m.legs.size();
   q_target_.assign(nj, 0.0);
   duties_.assign(nj * seam::kValvesPerJoint, 0.0);
-  prev_q_.assign(nj, 0.0);
-  prev_t_.assign(nj, 0.0);
-  has_prev_.assign(nj, 0);
+  rates_ = VelocityEstimator(static_cast<int>(nj), s_.joint_control.velocity_cutoff);
   measured_x_.assign(nl, 0.0);
   feet_.assign(nl, Eigen::Vector3d::Zero());
   foot_targets_.assign(nl, Eigen::Vector3d::Zero());
@@ -189,13 +187,7 @@ void WalkingController::drive_valves(const seam::Sensors& sensors, seam::Command
     if (js.angle) {
       JointFeedback f;
       f.q = *js.angle;
-      if (js.velocity)
-        f.qdot = *js.velocity;
-      else if (has_prev_[at(j)] && t > prev_t_[at(j)])
-        f.qdot = (f.q - prev_q_[at(j)]) / (t - prev_t_[at(j)]);
-      prev_q_[at(j)] = f.q;
-      prev_t_[at(j)] = t;
-      has_prev_[at(j)] = 1;
+      f.qdot = rates_.update(j, f.q, t);  // never js.velocity: Robot V measures none
       d = joint_duties(joint_demand(c.kind, c.gains[at(j)], JointDemand{q_target_[at(j)], 0.0}, f), pm.joints[at(j)].flexion, c.deadband);
     }
     if (c.reflex && js.flexor_pressure && js.extensor_pressure) {

@@ -7,13 +7,15 @@
 //
 // What it needs of a plant (checked by seam::check_compatible when it is made): position targets
 // or valve duties on every joint and an angle sensor on every joint; on a valve-driven joint with
-// the tensioning reflex on, both line pressures. Velocities are optional.
+// the tensioning reflex on, both line pressures. It never reads a velocity, in simulation as on
+// the robot (which has no velocity sensors): PD's rate is estimated from the angle readings, a
+// backward difference through a first-order low pass (control/velocity_estimator.h, cutoff
+// joint_control.velocity_filter).
 //
 // Sensor dropouts, per joint and per tick (a real robot has them):
-//   - no velocity reading: the backward difference of the last two angle readings is used;
 //   - no angle reading: forward kinematics counts the joint as 0 rad (as the gait tasks always
 //     did) and a valve-driven joint closes its valves (its air stays trapped) that tick, apart
-//     from an inlet the tensioning reflex opens;
+//     from an inlet the tensioning reflex opens; the next reading's difference spans the gap;
 //   - a line pressure missing: the tensioning reflex is off on that joint for the tick, the
 //     P/PD demand still acts.
 #include <Eigen/Core>
@@ -23,6 +25,7 @@
 #include <vector>
 
 #include "control/joint_control.h"
+#include "control/velocity_estimator.h"
 #include "dsl/gait_config.h"
 #include "gait/cruse.h"
 #include "gait/foot_path.h"
@@ -83,6 +86,7 @@ class WalkingController {
   const gait::CruseGait* cruse() const { return cruse_; }
   void command_speed(double v);     // [m/s]; InputError for the tripod (its period is fixed)
   std::span<const double> duties() const { return duties_; }  // valve_index order; 0 on position joints
+  double velocity_estimate(int joint) const { return rates_.estimate(joint); }  // [rad/s] valve joints; 0 elsewhere
   seam::CommandInterface interface_of(int joint) const { return mode_.at(static_cast<std::size_t>(joint)); }
 
  private:
@@ -101,8 +105,7 @@ class WalkingController {
   bool any_valves_ = false;
   std::vector<double> q_target_, leg_q_, measured_x_, duties_;
   std::vector<Eigen::Vector3d> foot_targets_, feet_;
-  std::vector<double> prev_q_, prev_t_;  // last angle reading per joint, for velocity estimates
-  std::vector<char> has_prev_;
+  VelocityEstimator rates_;  // PD's joint rates, from the angle readings
   std::int64_t step_ = 0, ik_off_ = 0;
 };
 

@@ -100,7 +100,7 @@ struct DynamicsConfig {
     a.field("divergence", divergence, "when a run counts as diverged and stops");
     a.field("terrain", terrain, "the ground: flat | step | wavy | heightfield");
     a.field("ground", ground, "contact model at the feet: bullet | spring_damper (the seed's)");
-    a.field("sensors", sensors, "sensor model on the plant's readings (off by default)");
+    a.field("sensors", sensors, "sensor model on the plant's readings (on by default in the walking task: Robot V's 8-bit A/D)");
   }
 };
 

@@ -263,6 +263,7 @@ struct JointControlConfig {
   std::optional<GroundGainsConfig> ground;        // walking with ground contact; default: the gains above
   double deadband = 0.02;                         // |duty| below this opens no valve
   double reflex_gain = 5.0;                       // inlet duty per unit of relative pressure deficit
+  Frequency velocity_filter{25};                  // cutoff of the rate estimator (control/velocity_estimator.h)
   template <class A>
   void visit(A& a) {
     a.field("kind", kind, "p (the seed) | pd | torque");
@@ -271,6 +272,9 @@ struct JointControlConfig {
     a.field("ground", ground, "walking task: the gain set used with ground contact (supported, ground, standing); air walking uses the gains above");
     a.field("deadband", deadband, "duty demands below this open no valve", {.min = "0", .max = "0.5"});
     a.field("reflex_gain", reflex_gain, "tensioning reflex: inlet duty per relative pressure deficit", {.min = "0"});
+    a.field("velocity_filter", velocity_filter,
+            "PD's joint rate is estimated from the angle readings (Robot V measures no velocity): a backward difference "
+            "through a first-order low pass of this cutoff (lag about 1/(2 pi f))", {.min = "0.1 Hz", .max = "100 kHz"});
   }
 };
 

@@ -131,6 +131,20 @@ struct BodyConfig {
   }
 };
 
+// The robot's joint angle sensors (`sensors:` of a robot file): where their calibration lives.
+// A robot without one gets the sensor model's generic span (dynamics.sensors.calibration_margin).
+struct RobotSensorsConfig {
+  std::string calibration;  // CSV file (model/joint_calibration.h), relative to the robot file
+  std::string check_rom;    // ROM set the calibration must cover; empty: the robot's default_rom
+  Angle rom_tolerance{0};
+  template <class A>
+  void visit(A& a) {
+    a.field("calibration", calibration, "joint angle sensor calibration (CSV: index,label,joint,b,m,convention,note; count = b + m * degrees), relative to this file");
+    a.field("check_rom", check_rom, "ROM set whose every joint must read inside the A/D's counts; default: default_rom");
+    a.field("rom_tolerance", rom_tolerance, "how far a ROM end may lie beyond the A/D's span (the reading saturates there)", {.min = "0 deg", .max = "30 deg"});
+  }
+};
+
 struct RobotConfig {
   int schema_version = 1;
   std::string name;
@@ -141,6 +155,7 @@ struct RobotConfig {
   std::string default_rom;
   RobotMeshesConfig meshes;
   std::optional<PneumaticsConfig> pneumatics;  // muscles, valves, supply (engine/pneumatics)
+  std::optional<RobotSensorsConfig> sensors;   // joint angle sensor calibration
   template <class A>
   void visit(A& a) {
     a.field("schema_version", schema_version, "robot file format version", {.min = "1", .max = "1"});
@@ -152,6 +167,7 @@ struct RobotConfig {
     a.field("default_rom", default_rom, "ROM set used when a scenario names none", {.required = true});
     a.field("meshes", meshes, "meshes drawing each segment (renderer, URDF export); segments without one use generated meshes");
     a.field("pneumatics", pneumatics, "muscles, pressure lines, valves and air supply");
+    a.field("sensors", sensors, "joint angle sensors: their calibration file (the seed's table 11 for Robot V)");
     a.ignore("params");
   }
 };

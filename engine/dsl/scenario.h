@@ -174,6 +174,10 @@ std::filesystem::path path_from_key(const LoadedScenario& loaded, const std::str
 RobotConfig load_robot(const std::filesystem::path& file, const std::vector<Override>& overrides = {},
                        SourceMap* sources = nullptr);
 
+// Whether the run applies the sensor model: dynamics.sensors.enabled when written, else on for
+// the walking task (Robot V's readings are 8-bit counts) and off for the others.
+bool sensors_enabled(const Scenario& s);
+
 nlohmann::json scenario_schema();
 nlohmann::json robot_schema();
 nlohmann::json resolved_json(const Scenario& s);

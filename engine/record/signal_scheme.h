@@ -3,6 +3,8 @@
 // recorder, the analysis that reads a run back and `blaberus render RUN` / `plot` all use these.
 //
 //   joint.<LEG>.<joint>.<q | q_des>          [rad] measured angle, target angle
+//   joint.<LEG>.<joint>.<q_true | velocity>  [rad], [rad/s] Bullet's true angle and rate (ground
+//                                            truth for metrics; the controller reads neither)
 //   line.<LEG>.<joint>.<flexor|extensor>.p_gauge  [Pa] line pressure above atmospheric
 //   leg.<LEG>.<target|foot>.<x|y|z>          [m] foot target, FK of the measured angles (BC frame)
 //   leg.<LEG>.<stance | contact | pep_target> commanded stance, foot on the ground, PEP target x [m]

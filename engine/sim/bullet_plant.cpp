@@ -13,8 +13,8 @@ double standard_litres(double kg) { return kg / 1.2041 * 1000.0; }  // ANR densi
 seam::PlantInterfaces BulletPlant::declaration(seam::PlantLayout layout, bool pneumatics) {
   using seam::CommandInterface, seam::JointSensor;
   const seam::InterfaceSet accepts = pneumatics ? (CommandInterface::ValveDuty | CommandInterface::Torque) : seam::InterfaceSet(CommandInterface::Torque);
-  const seam::JointSensorSet measures = pneumatics ? (JointSensor::Angle | JointSensor::Velocity | seam::kLinePressures)
-                                                   : (JointSensor::Angle | JointSensor::Velocity);
+  // No JointSensor::Velocity: Robot V measures none (seed sections 1, 8.1).
+  const seam::JointSensorSet measures = pneumatics ? (JointSensor::Angle | seam::kLinePressures) : seam::JointSensorSet(JointSensor::Angle);
   return seam::PlantInterfaces::uniform("bullet", std::move(layout), accepts, measures, seam::FootSensor::Contact | seam::FootSensor::Force);
 }
 
@@ -77,7 +77,6 @@ void BulletPlant::do_read(seam::Sensors& out) {
   for (int j = 0; j < out.joint_count(); ++j) {
     auto& js = out.joint(j);
     js.angle = q_[static_cast<std::size_t>(j)];
-    js.velocity = qdot_[static_cast<std::size_t>(j)];
     if (pm_) {
       js.flexor_pressure = ps_.lines[static_cast<std::size_t>(2 * j)].pressure;
       js.extensor_pressure = ps_.lines[static_cast<std::size_t>(2 * j + 1)].pressure;

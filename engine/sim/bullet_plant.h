@@ -50,7 +50,9 @@ struct BulletPlantOptions {
 class BulletPlant : public seam::Plant {
  public:
   // What it accepts (valve duties and torques; only torques without pneumatics) and measures
-  // (angles, rates, both line pressures with pneumatics; foot contact and load), without a plant.
+  // (angles, both line pressures with pneumatics; foot contact and load), without a plant. No
+  // joint rates: Robot V has no velocity sensors, so a controller run on this plant must estimate
+  // them as on the robot; the true rates are ground truth (joint_rates(), for the recorder).
   static seam::PlantInterfaces declaration(seam::PlantLayout layout, bool pneumatics);
 
   // `pm` may be null: then the plant accepts only torques. `ground` shapes are owned by the caller.
@@ -67,6 +69,8 @@ class BulletPlant : public seam::Plant {
   const std::vector<seam::ContactEvent>& contact_events() const { return events_; }
   double air_used_kg() const { return air_used_; }
   std::span<const double> joint_torques() const { return tau_; }  // last step's total [N m]
+  std::span<const double> joint_angles() const { return q_; }   // true angles [rad], before any sensor model
+  std::span<const double> joint_rates() const { return qdot_; }  // true rates [rad/s]
   const std::vector<char>& feet_touching() const;
   const std::vector<double>& foot_normal_forces() const;  // [N] per leg
 

@@ -9,7 +9,7 @@
 namespace blaberus::sim {
 JointRigPlant::JointRigPlant(const pneumatics::PneumaticModel& pm, seam::PlantLayout robot, JointRigOptions options)
     : Plant(seam::PlantInterfaces::uniform("joint test stand", std::move(robot), seam::CommandInterface::ValveDuty,
-                                           seam::JointSensor::Angle | seam::JointSensor::Velocity | seam::kLinePressures, {}),
+                                           seam::JointSensor::Angle | seam::kLinePressures, {}),  // no velocity: as Robot V
             seam::Clock::from_period(options.pneumatic.substep)),
       pm_(pm),
       o_(std::move(options)) {
@@ -42,7 +42,6 @@ void JointRigPlant::do_read(seam::Sensors& out) {
     const auto jj = static_cast<std::size_t>(j);
     auto& js = out.joint(j);
     js.angle = q_[jj];
-    js.velocity = qdot_[jj];
     js.flexor_pressure = s_.lines[2 * jj].pressure;
     js.extensor_pressure = s_.lines[2 * jj + 1].pressure;
   }

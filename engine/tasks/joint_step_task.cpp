@@ -79,12 +79,13 @@ StepRun run_step(const dsl::LoadedScenario& loaded, const model::Model& model, c
   // Demands on the substep grid (ticks x substep), the stand's own time.
   const auto demand_at = [&](seam::Ticks t) { return plant.seconds_at(t) < cfg.step_time.si ? cfg.from.si : cfg.to.si; };
   std::vector<control::JointFeedback> fb(nj);
+  control::VelocityEstimator rates(static_cast<int>(nj), ctl.velocity_cutoff);
   std::vector<double> duties(4 * nj, 0.0);
   const auto controller = [&](const seam::Sensors& sensors, seam::Commands& cmd) {
     const seam::Ticks t = sensors.time.ticks;
     if (t % control_period != 0) return;  // hold the last duties
     demand[j].angle = demand_at(t);
-    control::feedback_from_sensors(sensors, pm, fb);
+    control::feedback_from_sensors(sensors, pm, rates, fb);
     control::compute_duties(pm, ctl, demand, fb, duties);
     for (std::size_t i = 0; i < nj; ++i)
       cmd.set_duties(static_cast<int>(i), {duties[4 * i], duties[4 * i + 1], duties[4 * i + 2], duties[4 * i + 3]});

@@ -288,3 +288,14 @@ pneumatics:
       ft: {moment_arm: 1 in, reference_angle: 0 deg, efficiency: 1.0,
         flexor: {muscles: [{type: dmsp20, nominal_length: 6.5 in, contraction_at_reference: 11%}]},
         extensor: {muscles: [{type: dmsp20, nominal_length: 6.5 in, contraction_at_reference: 11%}]}}
+
+# Joint angle sensors (seed sections 8.1, 8.5.2): potentiometers and flex sensors read by an 8-bit
+# A/D board, calibrated as reading = b + m * degrees (table 11). The file is shared with the
+# hardware backend; its header says how each row was read (rows 19-23, printed "Right Rear", are
+# the right front leg; gamma is in the appendix convention, the other joints in the engine's).
+# Four final-ROM ends lie up to 3 deg beyond the A/D's 0..255 (LF.gamma 2.96, LF.alpha 0.97,
+# RF.alpha 1.00, RM.cf 0.33 deg): their readings saturate there.
+sensors:
+  calibration: ../../hardware/robot5_joint_calibration.csv
+  check_rom: final
+  rom_tolerance: 3 deg

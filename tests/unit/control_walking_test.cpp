@@ -5,7 +5,9 @@
 // plant's declaration before any plant exists.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
+#include <numbers>
 
 #include "assemble/controller_run.h"
 #include "assemble/controller_setup.h"
@@ -137,7 +139,7 @@ TEST(WalkingController, MissingReadingsDisableTheReflexOrCloseTheValvesWithoutCr
   EXPECT_FALSE(plant.faulted());
 }
 
-TEST(WalkingController, WithoutAVelocityReadingPdUsesTheBackwardDifferenceOfAngles) {
+TEST(WalkingController, PdUsesTheFilteredBackwardDifferenceOfAngles) {
   const auto r = test::pneumatic_robot5();
   seam::MockPlant plant(seam::layout_of(r.model), kClock, valves_only());
   dsl::JointControlConfig cfg;
@@ -155,7 +157,8 @@ TEST(WalkingController, WithoutAVelocityReadingPdUsesTheBackwardDifferenceOfAngl
   plant.readings().joint(0).angle = q[0] + 0.01;                           // ... it moved at 1 rad/s
   tick.run(plant, ctl);
   const bool flexor = r.pm.joints[0].flexion > 0;
-  EXPECT_NEAR(duties_of(tick.cmd, 0)[flexor ? 2 : 0], 0.5, 1e-9);  // braking: -kd * qdot
+  // Braking: -kd * qdot, qdot the 1 rad/s difference through one 10 ms step of the 25 Hz low pass.
+  EXPECT_NEAR(duties_of(tick.cmd, 0)[flexor ? 2 : 0], 0.5 * -std::expm1(-2 * std::numbers::pi * 25 * 0.01), 1e-9);
 }
 
 TEST(WalkingController, HoldsTheGivenPoseOnTheKinematicPlant) {

@@ -265,8 +265,10 @@ struct Standing {
     const int steps = static_cast<int>(seconds * 1000);
     for (int k = 0; k < steps; ++k) {
       plant->read(s);
+      // The plant measures no rates (as Robot V): this test stand damps with the true ones.
+      const auto qdot = plant->joint_rates();
       for (int j = 0; j < s.joint_count(); ++j)
-        c.set_torque(j, 100.0 * (q0[static_cast<std::size_t>(j)] - *s.joint(j).angle) - 0.3 * *s.joint(j).velocity);
+        c.set_torque(j, 100.0 * (q0[static_cast<std::size_t>(j)] - *s.joint(j).angle) - 0.3 * qdot[static_cast<std::size_t>(j)]);
       plant->write(c);
       plant->advance(1);
       if (k >= steps - 500) {

@@ -179,7 +179,8 @@ TEST(SensorModel, MisuseIsRefused) {
   Sensors s = readings(0);
   EXPECT_THROW(m.apply(s, -0.001), RunError);
   EXPECT_THROW(m.apply(s, std::nan("")), RunError);
-  EXPECT_THROW(SensorModel(enabled(8), {{1, 1}}, kFullScale, 1), InputError);
+  EXPECT_THROW(SensorModel(enabled(8), std::vector<std::pair<double, double>>{{1, 1}}, kFullScale, 1), InputError);
+  EXPECT_THROW(SensorModel(enabled(8), std::vector<model::AdcMap>{{10, 0}}, kFullScale, 1), InputError);  // no gain
   EXPECT_THROW(SensorModel(enabled(8), kRanges, 0, 1), InputError);
   EXPECT_THROW(SensorModel(enabled(40), kRanges, kFullScale, 1), InputError);
 }
