@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 namespace blaberus::assemble {
@@ -9,6 +11,19 @@ namespace {
 
 constexpr double kTableFullCount = 255;  // table 11's counts are the A/D board's 8 bits (seed 8.1)
 constexpr double kDeg = std::numbers::pi / 180;
+
+// The map with its offset shifted just enough that [lo, hi] reads inside 0..full (centred when the
+// span is narrower than the range); the gain is kept. Returns the shift [counts].
+double rezero(model::AdcMap& m, double lo, double hi, double full) {
+  const double a = m.count(lo), b = m.count(hi);
+  const double c_lo = std::min(a, b), c_hi = std::max(a, b);
+  double shift = 0;
+  if (c_hi - c_lo > full) shift = 0.5 * full - 0.5 * (c_lo + c_hi);
+  else if (c_lo < 0) shift = -c_lo;
+  else if (c_hi > full) shift = full - c_hi;
+  m.offset += shift;
+  return shift;
+}
 
 }  // namespace
 
@@ -56,6 +71,20 @@ std::unique_ptr<sim::SensorModel> scenario_sensor_model(const dsl::LoadedScenari
   if (const auto table = robot_calibration(loaded, model)) {
     std::vector<model::AdcMap> maps = model::adc_maps(*table, model);
     for (auto& m : maps) m = sim::SensorModel::rescaled(m, kTableFullCount, cfg.bits);
+    std::string shifted;
+    if (s.robot.sensors->rezero)
+      for (const auto& leg : model.legs)
+        for (int j = 0; j < leg.dof(); ++j) {
+          const auto& rom = leg.rom[static_cast<std::size_t>(j)];
+          auto& m = maps[static_cast<std::size_t>(leg.first_joint + j)];
+          const double full = std::pow(2.0, cfg.bits) - 1;
+          if (const double shift = rezero(m, rom.min, rom.max, full); shift != 0)
+            shifted += fmt::format("{}{}.{} by {:+.1f} counts", shifted.empty() ? "" : ", ", leg.name, leg.joints[static_cast<std::size_t>(j)],
+                                   shift * kTableFullCount / full);
+        }
+    if (announce && !shifted.empty())
+      fmt::print(stderr, "note: the joint sensors ({}) are re-zeroed to ROM '{}' (robot.sensors.rezero; the gains m are table 11's): {}\n",
+                 table->file.filename().string(), model.rom_set, shifted);
     auto sm = std::make_unique<sim::SensorModel>(cfg, std::move(maps), full_scale, s.seed);
     if (announce)
       if (const auto beyond = joints_beyond_sensor_span(*sm, model); !beyond.empty()) {

@@ -137,11 +137,13 @@ struct RobotSensorsConfig {
   std::string calibration;  // CSV file (model/joint_calibration.h), relative to the robot file
   std::string check_rom;    // ROM set the calibration must cover; empty: the robot's default_rom
   Angle rom_tolerance{0};
+  bool rezero = true;       // shift a joint's offset when the run's ROM lies beyond its span
   template <class A>
   void visit(A& a) {
     a.field("calibration", calibration, "joint angle sensor calibration (CSV: index,label,joint,b,m,convention,note; count = b + m * degrees), relative to this file");
     a.field("check_rom", check_rom, "ROM set whose every joint must read inside the A/D's counts; default: default_rom");
     a.field("rom_tolerance", rom_tolerance, "how far a ROM end may lie beyond the A/D's span (the reading saturates there)", {.min = "0 deg", .max = "30 deg"});
+    a.field("rezero", rezero, "where the run's ROM (default_rom, --rom) lies beyond a joint's calibrated span, shift that joint's offset b just enough to read it, its gain m kept (the seed re-tuned its sensors to the ROM in use, 8.5.2); false: keep b, the reading saturates", {});
   }
 };
 

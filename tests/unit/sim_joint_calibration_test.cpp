@@ -163,7 +163,7 @@ TEST(JointCalibration, ABadFileIsAnInputErrorNamingFileAndLine) {
 // (d) Through the CLI: exit code 2 and the file:line on the way out.
 TEST(JointCalibration, TheCliRefusesABadCalibrationWithExitCode2) {
   const auto bad = edited("cli_bad.csv", [](std::string& s) { replace(s, "0,FT of Left Front,LF.ft,152.8622,", "0,FT of Left Front,LF.ft,abc,"); });
-  const auto r = test::run_cli("run scenarios/air_walking_tripod.yaml --set walking.duration=0.1s --set robot.sensors.calibration=" + bad.string() +
+  const auto r = test::run_cli("run scenarios/air_walking_tripod.yaml --set walking.duration=0.1s --set walking.settle=0s --set robot.sensors.calibration=" + bad.string() +
                                " --quiet --output-root " + (bad.parent_path() / "out").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(bad.string() + ":" + std::to_string(line_of(bad, "0,"))), std::string::npos) << r.output;
@@ -214,13 +214,36 @@ TEST(JointCalibration, WalkingReadsThroughTable11ByDefault) {
   ASSERT_FALSE(loaded.scenario.dynamics.sensors.enabled.has_value()) << "the shipped scenario relies on the default";
   EXPECT_TRUE(dsl::sensors_enabled(loaded.scenario));
   const auto m = tasks::compile_and_validate(loaded);
+  const auto maps = model::adc_maps(model::load_joint_calibration(shipped()), m);
+  // As printed with robot.sensors.rezero off.
+  const auto printed = dsl::load_scenario(test::source_dir() / "scenarios/air_walking_tripod.yaml", {dsl::parse_override("robot.sensors.rezero=false")});
+  const auto smp = assemble::scenario_sensor_model(printed, m, nullptr);
+  ASSERT_NE(smp, nullptr);
+  for (int j = 0; j < m.joint_count(); ++j) {
+    EXPECT_DOUBLE_EQ(smp->angle_map(j).offset, maps[static_cast<std::size_t>(j)].offset) << j;
+    EXPECT_DOUBLE_EQ(smp->angle_map(j).gain, maps[static_cast<std::size_t>(j)].gain) << j;
+  }
+  // Re-zeroed (the default): the gains stay table 11's; an offset moves only where the run's ROM
+  // (design) reads beyond 0..255 as printed, and then just enough to read all of it.
   const auto sm = assemble::scenario_sensor_model(loaded, m, nullptr);
   ASSERT_NE(sm, nullptr);
-  const auto maps = model::adc_maps(model::load_joint_calibration(shipped()), m);
-  for (int j = 0; j < m.joint_count(); ++j) {
-    EXPECT_DOUBLE_EQ(sm->angle_map(j).offset, maps[static_cast<std::size_t>(j)].offset) << j;
-    EXPECT_DOUBLE_EQ(sm->angle_map(j).gain, maps[static_cast<std::size_t>(j)].gain) << j;
-  }
+  int moved = 0;
+  for (const auto& leg : m.legs)
+    for (int k = 0; k < leg.dof(); ++k) {
+      const int j = leg.first_joint + k;
+      const auto& rom = leg.rom[static_cast<std::size_t>(k)];
+      const auto& table = maps[static_cast<std::size_t>(j)];
+      EXPECT_DOUBLE_EQ(sm->angle_map(j).gain, table.gain) << j;
+      const double lo = std::min(table.count(rom.min), table.count(rom.max)), hi = std::max(table.count(rom.min), table.count(rom.max));
+      const bool fits = lo >= 0 && hi <= 255;
+      if (fits) EXPECT_DOUBLE_EQ(sm->angle_map(j).offset, table.offset) << j;
+      moved += !fits;
+      const auto& mz = sm->angle_map(j);
+      EXPECT_GE(std::min(mz.count(rom.min), mz.count(rom.max)), -1e-9) << j;
+      EXPECT_LE(std::max(mz.count(rom.min), mz.count(rom.max)), 255 + 1e-9) << j;
+      if (!fits) EXPECT_NEAR(std::min(std::abs(std::min(mz.count(rom.min), mz.count(rom.max))), std::abs(std::max(mz.count(rom.min), mz.count(rom.max)) - 255)), 0.0, 1e-9) << j << ": just enough";
+    }
+  EXPECT_EQ(moved, 9) << "the design ROM reaches beyond table 11's span on nine joints";
   const auto off = dsl::load_scenario(test::source_dir() / "scenarios/air_walking_tripod.yaml", {dsl::parse_override("dynamics.sensors.enabled=false")});
   EXPECT_EQ(assemble::scenario_sensor_model(off, m, nullptr), nullptr);
   EXPECT_FALSE(dsl::sensors_enabled(dsl::load_scenario(test::source_dir() / "scenarios/joint_step.yaml").scenario));
