@@ -22,10 +22,19 @@ description: >-
 body:
   length: 40 in
   total_mass: 33 lb
-  # ASSUMPTION (dynamics): the body is a box of length x width x height with its centre of mass
-  # at the body origin; its mass is total_mass minus the legs (table 8 gives no body row).
+  # ASSUMPTION (dynamics): the body is a box of length x width x height for its inertia and its
+  # collisions; its mass is total_mass minus the legs (table 8 gives no body row): 22 lb, 10.0 kg.
   width: 10 in
   height: 3 in
+  # The body's centre of mass, set so that the WHOLE robot's centre of mass in the standing pose
+  # (poses/standing.yaml) is where the seed puts it: over the rear legs' BC joints (chapter 1: the
+  # valves sit at the rear "to place the center of mass of the robot above the body-coxa joint of
+  # the rear legs") and 3.6875 in above the BC joints' plane (3.5.1: stance feet 12.5 in, front BC
+  # joint 3.6875 in below it). ASSUMPTION: the seed gives the robot's centre, not the body's; this
+  # one follows from it and table 8's legs (their centre lies below and ahead of the rear BC
+  # joints), and sits above the box: the valve manifolds, supply lines and electronics on top.
+  # A run's dynamics.json gives the robot's centre at the start pose (robot_com_at_start_pose_in).
+  com: [-18.48 in, 0 in, 7.11 in]
 
 # ASSUMPTION (dynamics): table 8 gives no centres of mass. Every segment's centre of mass is at
 # the middle of the segment, halfway between its joint and the next joint (the foot for the
@@ -299,3 +308,6 @@ sensors:
   calibration: ../../hardware/robot5_joint_calibration.csv
   check_rom: final
   rom_tolerance: 3 deg
+  # The walking scenarios run the design ROM, which the table (tuned to the final ROM) does not
+  # read everywhere: rezero shifts those joints' offsets b (gains m kept) and says so on stderr.
+  rezero: true
