@@ -122,7 +122,7 @@ nlohmann::json robot_schema() {
 
 nlohmann::json resolved_json(const Scenario& s) { return dump_value(s); }
 
-bool sensors_enabled(const Scenario& s) { return s.dynamics.sensors.enabled.value_or(s.task == TaskKind::Walking); }
+bool sensors_enabled(const Scenario& s) { return s.dynamics.sensors.enabled.value_or(s.task == TaskKind::Walking || s.task == TaskKind::TensioningReflex); }
 
 SourceLoc source_of(const LoadedScenario& loaded, const std::string& key) {
   const SourceLoc loc = nearest_source(loaded.sources, key);

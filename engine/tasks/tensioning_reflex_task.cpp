@@ -11,8 +11,11 @@
 #include "analysis/walking_trace.h"
 #include "assemble/controller_run.h"
 #include "assemble/gait_plan.h"
+#include "assemble/scenario_pneumatics.h"
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "pneumatics/reflex_budget.h"
+#include "plot/figure.h"
 #include "record/columns_csv.h"
 #include "tasks/figure_formats.h"
 #include "tasks/task.h"
@@ -145,6 +148,25 @@ bool run_tensioning_reflex(TaskContext& ctx) {
     metrics.push_back({fmt::format("{} foot error with / without the reflex, {}", leg, at), c["foot_error_ratio"].get<double>(), "", "below 1"});
     out["by_collapse_scale"].push_back(c);
   }
+  // What the reflex costs, offline: per joint's two lines over its range of motion.
+  const auto pm = assemble::scenario_pneumatics(ctx.loaded, ctx.model, false);
+  record::Table budget;
+  budget.title = "Reflex minimum pressures per line over each joint's range and what they cost (offline, buckling model of the robot file)";
+  budget.header = {"joint", "flexor min [kPa]", "extensor min [kPa]", "co-contraction [N m]", "net torque kept"};
+  budget.note = "min: the lowest..highest reflex pressure (gauge) over the range of motion, the other joints at mid range; "
+                "co-contraction: the largest torque the antagonist's reflex pressure takes from a full-supply move; "
+                "kept: the smallest share of that move's torque left.";
+  out["budget"] = nlohmann::json::array();
+  for (const auto& b : pneumatics::reflex_budget(pm)) {
+    budget.rows.push_back({b.joint, fmt::format("{:.0f}..{:.0f}", b.flexor_min_gauge[0] / 1e3, b.flexor_min_gauge[1] / 1e3),
+                           fmt::format("{:.0f}..{:.0f}", b.extensor_min_gauge[0] / 1e3, b.extensor_min_gauge[1] / 1e3),
+                           fmt::format("{:.2f}", b.co_contraction_torque), fmt::format("{:.0f} %", 100 * b.capacity_kept)});
+    out["budget"].push_back({{"joint", b.joint},
+                             {"flexor_min_gauge_pa", {b.flexor_min_gauge[0], b.flexor_min_gauge[1]}},
+                             {"extensor_min_gauge_pa", {b.extensor_min_gauge[0], b.extensor_min_gauge[1]}},
+                             {"co_contraction_torque_nm", b.co_contraction_torque},
+                             {"net_torque_capacity_kept", b.capacity_kept}});
+  }
   write_file_atomic(ctx.run.file("reflex_comparison.json"), out.dump(2) + "\n");
   ctx.run.write_metrics(metrics);
 
@@ -188,7 +210,7 @@ bool run_tensioning_reflex(TaskContext& ctx) {
   rep.facts = {{"task", fmt::format("tensioning_reflex, {} air walking runs of {:g} s (metrics after {:g} s)", runs.size(), s.walking.duration.si,
                                     s.walking.settle.si)}};
   rep.metrics = metrics;
-  rep.tables = {table};
+  rep.tables = {table, budget};
   rep.figures = {"figures/reflex_joint_angles_" + leg + ".png"};
   ctx.run.write_report(rep);
   return true;
