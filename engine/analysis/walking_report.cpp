@@ -94,8 +94,8 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
     out.push_back(fell_at);
   }
   // Where the weight sits (the start pose, body level): seed ch. 1 puts the centre of mass over
-  // the rear BC joints, 3.6875 in above the BC joints (3.5.1).
-  if (const json* b = at_path(m, {"balance"}); b && b->contains("robot_com_body_in")) {
+  // the rear BC joints, 3.6875 in above the BC joints (3.5.1). Not in the air: nothing stands.
+  if (const json* b = at_path(m, {"balance"}); !held && b && b->contains("robot_com_body_in")) {
     out.push_back({"robot centre of mass ahead of the rear BC joints", value_of(*b, {"com_ahead_of_rear_bc_in"}), "in", "0 (ch. 1: over the rear BC joints)"});
     out.push_back({"robot centre of mass above the BC joints", (*b)["robot_com_body_in"][2].get<double>(), "in", "3.6875 (3.5.1)"});
     for (const auto& t : (*b)["tripod_stability_margins"])

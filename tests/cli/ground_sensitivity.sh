@@ -3,7 +3,7 @@
 # stiffness, damping and friction one at a time) gives a row with a finite ground speed and bounce.
 source "$(dirname "$0")/lib/preamble.bash" "$@"
 
-bash engine/tools/ground_sensitivity.sh "$exe" "$tmp/table.md" --duration 3.6s --keep "$tmp/runs"
+bash engine/tools/ground_sensitivity.sh "$exe" "$tmp/table.md" --duration 4.8s --keep "$tmp/runs"
 [ -s "$tmp/table.md" ] || fail "no table written"
 python3 - "$tmp/table.md" "$tmp/runs" <<'PY'
 import math, sys

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Runs every command of the README's Examples block as written, in a temporary copy of the
-scenarios and meshes (so `ik train` and the runs change nothing in the checkout), with the
+scenarios, meshes and hardware data (so `ik train` and the runs change nothing in the checkout), with the
 binary under test in place of ./build/release/blaberus and `--no-install` added to `ik train`;
 checks exit codes and outputs. Then checks every form in the Commands table against the
 command's --help: each option the table shows is one the command takes.
@@ -56,10 +56,10 @@ for line in m.group(1).splitlines():
 if len(commands) < 10:
     fail(f"only {len(commands)} commands found in the Examples block")
 
-before = {d: tree_digest(os.path.join(root, d)) for d in ("scenarios", "meshes")}
+before = {d: tree_digest(os.path.join(root, d)) for d in ("scenarios", "meshes", "hardware")}
 work = tempfile.mkdtemp(prefix="readme-examples-")
 try:
-    for d in ("scenarios", "meshes"):
+    for d in ("scenarios", "meshes", "hardware"):
         shutil.copytree(os.path.join(root, d), os.path.join(work, d))
     os.makedirs(os.path.join(work, "build", "release"))
     os.symlink(exe, os.path.join(work, "build", "release", "blaberus"))
@@ -128,7 +128,7 @@ try:
             fail(f"ik train --no-install changed scenarios/ik/{f}")
 finally:
     shutil.rmtree(work, ignore_errors=True)
-after = {d: tree_digest(os.path.join(root, d)) for d in ("scenarios", "meshes")}
+after = {d: tree_digest(os.path.join(root, d)) for d in ("scenarios", "meshes", "hardware")}
 if after != before:
     fail("the checkout's scenarios/ or meshes/ changed")
 

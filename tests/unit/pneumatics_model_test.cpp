@@ -33,7 +33,7 @@ TEST(PneumaticModel, RobotVHasTwoLinesPerJointAndFourValves) {
 }
 
 TEST(PneumaticModel, TwoMusclesOnOneLineShareItsPressureAndAddTheirTorque) {
-  const auto r = pneumatic_robot5();
+  const auto r = pneumatic_robot5(dsl::ForceModelKind::Sarosi, test::without_buckling);  // the vented flexor gives nothing
   const auto& pm = r.pm;
   const int j = joint_named(pm, "RM.cf");
   ASSERT_GE(j, 0);

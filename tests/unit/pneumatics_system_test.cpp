@@ -205,7 +205,7 @@ TEST(Supply, ManyValvesOpeningLowerTheSupplyPressure) {
 }
 
 TEST(Torque, FlexorPressureTurnsTheJointItsWayOnBothSides) {
-  const auto r = pneumatic_robot5();
+  const auto r = pneumatic_robot5(dsl::ForceModelKind::Sarosi, test::without_buckling);  // vented lines give nothing
   const auto& pm = r.pm;
   const auto q = mid_rom(pm);
   std::vector<double> tau(pm.joints.size());

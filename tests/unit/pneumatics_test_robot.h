@@ -24,6 +24,12 @@ inline PneumaticRobot pneumatic_robot5(dsl::ForceModelKind k = dsl::ForceModelKi
   return r;
 }
 
+// For tests of torque bookkeeping that want a vented muscle to give nothing: the shipped file has
+// buckling on, so a vented muscle shorter than its rest length pushes with its residual force.
+inline void without_buckling(dsl::RobotConfig& c) {
+  for (auto& [name, t] : c.pneumatics->muscle_types) t.buckling.enabled = false;
+}
+
 inline std::vector<double> mid_rom(const pneumatics::PneumaticModel& pm) {
   std::vector<double> q;
   for (const auto& j : pm.joints) q.push_back(0.5 * (j.rom_min + j.rom_max));

@@ -123,8 +123,9 @@ TEST(SeedGround, StoolDroppedAtNearCriticalDampingSettlesLikeTheSpringDamper) {
 }
 
 // One light rod (0.1 kg, 0.2 m) from a held body, its foot just touching the ground, pressed down
-// by a joint torque with 49 N: the foot's own effective mass is m/3 = 0.033 kg. The pivot is level
-// with the foot's lowest point, so that point moves straight down and friction takes no load.
+// by a joint torque with 49 N: the foot's own effective mass is m/3 = 0.033 kg. The rod is level with
+// the foot sphere's centre, so the foot moves (nearly) straight down, and the
+// rod's capsule clears the ground (a capsule at ground level would carry part of the load).
 struct LightFoot {
   static constexpr double kLength = 0.2, kMass = 0.1, kForce = 49.0, kPivot = -0.05;  // below the body's box
   RobotDynamics rd;
@@ -136,7 +137,7 @@ struct LightFoot {
     rd.body_mass = 1;
     rd.body_inertia = Vector3d(0.01, 0.01, 0.01);
     rd.body_half_extents = Vector3d(0.01, 0.01, 0.01);
-    rd.links.push_back(rod(-1, Vector3d(0, 0, kPivot), Vector3d(kLength, 0, kPivot + kRadius), kMass));
+    rd.links.push_back(rod(-1, Vector3d(0, 0, kPivot + kRadius), Vector3d(kLength, 0, kPivot + kRadius), kMass));
     rd.feet.push_back({0, Vector3d(kLength, 0, kPivot + kRadius)});
     Eigen::Isometry3d ground = Eigen::Isometry3d::Identity();
     ground.translation().z() = kPivot;
@@ -146,12 +147,12 @@ struct LightFoot {
   // The force the foot presses with: the torque's and the rod's own weight.
   static double force() { return kForce + kMass * kG / 2; }
   double sink() const { return kPivot + kRadius - w->foot_position(0).z(); }
-  double torque() const { return kForce * std::hypot(kLength, kRadius); }
+  double torque() const { return kForce * kLength; }
 };
 
 TEST(SeedGround, LightFootUnderATripodShareSinksWeightOverStiffness) {
   const double c = 450;  // the default: ratio 0.71 for a tripod's 5 kg share, 8.7 for this foot
-  LightFoot lf(seed_ground(c));
+  LightFoot lf(seed_ground(c, 0.0));  // frictionless: the normal law alone (with mu 0.8 the sticking foot takes 3 % off it)
   double worst = 0;
   for (int i = 0; i < 500; ++i) {
     lf.w->step(kDt, std::vector<double>{lf.torque()}, Vector3d::Zero());
