@@ -264,7 +264,12 @@ TEST(WalkingMetrics, ReportRowsCarryTheSeedValuesOfTheSameKindOfRun) {
   EXPECT_EQ(j["forward velocity"]["unit"], "in/s");
   EXPECT_NE(j["forward velocity"]["seed"].get<std::string>().find("7.32"), std::string::npos);
   EXPECT_EQ(j["forward velocity"]["seed"].get<std::string>().find("6.47"), std::string::npos) << "one gait's number only";
-  EXPECT_NEAR(j["body bounce / body height"]["value"].get<double>(), 12.0, 1e-7);
+  EXPECT_NEAR(j["body bounce / body thickness"]["value"].get<double>(), 12.0, 1e-7);
+  // The seed's 12 % beside the centre-of-mass row only (the README says why).
+  const std::string com_row = "body bounce / seed COM height above the feet (12.5 in)";
+  EXPECT_NE(j[com_row]["seed"].get<std::string>().find("12 (fig. 65"), std::string::npos);
+  for (const char* other : {"body bounce / body thickness", "body bounce / seed standing height (18 in)", "body bounce / our standing height"})
+    EXPECT_FALSE(j[other].contains("seed")) << other;
   EXPECT_EQ(j["fell"]["value"], 0.0);
   EXPECT_TRUE(j["fell at"]["value"].is_null());
   EXPECT_EQ(j["fell at"]["why"], "the robot did not fall");
@@ -275,7 +280,7 @@ TEST(WalkingMetrics, ReportRowsCarryTheSeedValuesOfTheSameKindOfRun) {
   EXPECT_NE(cruse["forward velocity"]["seed"].get<std::string>().find("6.47"), std::string::npos);
   const auto supported = record::metrics_json(walking_report_metrics(metrics_of(synthetic(0.5 + 3 * kPeriod), "supported", "tripod")));
   EXPECT_FALSE(supported["forward velocity"].contains("seed"));
-  EXPECT_FALSE(supported["body bounce / body height"].contains("seed"));
+  EXPECT_FALSE(supported["body bounce / seed COM height above the feet (12.5 in)"].contains("seed"));
   // An empty trace still gives rows, with nulls and why.
   const auto empty = record::metrics_json(walking_report_metrics(metrics_of(WalkingTrace{}, "ground", "tripod")));
   EXPECT_TRUE(empty["forward velocity"]["value"].is_null());
@@ -286,7 +291,7 @@ TEST(WalkingMetrics, AirWalkingLeavesOutBodyMotionAndCruseSaysWhyItHasNoCycles) 
   auto tr = synthetic(0.5 + 3 * kPeriod);
   tr.cycle_period = 0;  // the Cruse network: no fixed period
   const auto j = record::metrics_json(walking_report_metrics(metrics_of(tr, "air", "cruse")));
-  for (const char* gone : {"forward velocity", "forward velocity (SI)", "body bounce / body height", "body bounce peak-to-peak",
+  for (const char* gone : {"forward velocity", "forward velocity (SI)", "body bounce / body thickness", "body bounce / seed COM height above the feet (12.5 in)", "body bounce peak-to-peak",
                            "roll range per cycle", "min body height", "fell", "fell at"})
     EXPECT_FALSE(j.contains(gone)) << gone << " is zero by construction when the body is held";
   EXPECT_TRUE(j.contains("RF.gamma mean |error|"));
