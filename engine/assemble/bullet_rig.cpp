@@ -10,8 +10,8 @@
 #include "assemble/scenario_sensors.h"
 #include "common/atomic_file.h"
 #include "common/errors.h"
-#include "kinematics/forward.h"
 #include "record/signal_scheme.h"
+#include "sim/static_balance.h"
 
 namespace blaberus::assemble {
 namespace {
@@ -106,38 +106,16 @@ void BulletRig::add_metrics(nlohmann::json& metrics) const {
                    {"missed_by", precharge.torque_error[j]}});
   metrics["precharge"] = pre;
   metrics["terrain"] = terrain.describe();
-  metrics["balance"] = balance_json();
+  metrics["balance"] = balance;
 }
 
-nlohmann::json BulletRig::balance_json() const {
-  constexpr double kIn = 0.0254;
-  nlohmann::json b = nlohmann::json::object();
-  if (!model || q0.empty()) return b;
-  const Eigen::Vector3d com = sim::robot_com(*model, dynamics, q0);
-  b["pose"] = "the start pose, body level";
-  b["robot_com_body_in"] = {com.x() / kIn, com.y() / kIn, com.z() / kIn};
-  b["body_com_body_in"] = {dynamics.body_com.x() / kIn, dynamics.body_com.y() / kIn, dynamics.body_com.z() / kIn};
-  double rear_x = 0;
-  int rear = 0;
-  for (const auto& leg : model->legs)
-    if (leg.type == "rear") rear_x += leg.attachment.x(), ++rear;
-  if (rear > 0) b["com_ahead_of_rear_bc_in"] = (com.x() - rear_x / rear) / kIn;
-  nlohmann::json margins = nlohmann::json::array();
-  for (const auto& m : sim::tripod_margins(*model, dynamics, q0)) margins.push_back({{"legs", m.legs}, {"margin_in", m.margin / kIn}});
-  b["tripod_stability_margins"] = margins;
-  const auto feet = sim::feet_in_body(*model, q0);
-  nlohmann::json is = {{"foot_force_N", standing.foot_force}, {"feet_body_m", nlohmann::json::array()}};
-  for (const auto& f : feet) is["feet_body_m"].push_back({f.x(), f.y(), f.z()});
-  b["inverse_statics"] = is;
-  return b;
-}
 
 void BulletRig::write_files(const record::RunFolder& run) const {
   nlohmann::json links = nlohmann::json::array();
   for (const auto& l : dynamics.links)
     links.push_back({{"joint", l.name}, {"segment", l.segment}, {"mass_kg", l.mass}, {"com_m", {l.com.x(), l.com.y(), l.com.z()}},
                      {"principal_inertia_kg_m2", {l.inertia.x(), l.inertia.y(), l.inertia.z()}}, {"inertia_assumed", l.inertia_assumed}});
-  const auto b = balance_json();
+  const auto& b = balance;
   nlohmann::json out{{"body_mass_kg", dynamics.body_mass},
                      {"body_com_m", {dynamics.body_com.x(), dynamics.body_com.y(), dynamics.body_com.z()}},
                      {"total_mass_kg", dynamics.total_mass()}};
@@ -200,17 +178,43 @@ std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, co
   return rig;
 }
 
+namespace {
+
+// The whole robot's centre of mass at the start pose (body level), both tripods' stability margins
+// and the inverse statics of the whole weight on all six feet, body frame, inches.
+nlohmann::json start_balance(const model::Model& model, const sim::RobotDynamics& rd, const std::vector<double>& q0,
+                             const std::vector<Eigen::Vector3d>& feet, double gravity) {
+  constexpr double kIn = 0.0254;
+  nlohmann::json b = nlohmann::json::object();
+  const Eigen::Vector3d com = sim::robot_com(model, rd, q0);
+  b["pose"] = "the start pose, body level";
+  b["robot_com_body_in"] = {com.x() / kIn, com.y() / kIn, com.z() / kIn};
+  b["body_com_body_in"] = {rd.body_com.x() / kIn, rd.body_com.y() / kIn, rd.body_com.z() / kIn};
+  double rear_x = 0;
+  int rear = 0;
+  for (const auto& leg : model.legs)
+    if (leg.type == "rear") rear_x += leg.attachment.x(), ++rear;
+  if (rear > 0) b["com_ahead_of_rear_bc_in"] = (com.x() - rear_x / rear) / kIn;
+  nlohmann::json margins = nlohmann::json::array();
+  for (const auto& m : sim::tripod_margins(model, rd, q0)) margins.push_back({{"legs", m.legs}, {"margin_in", m.margin / kIn}});
+  b["tripod_stability_margins"] = margins;
+  const auto standing = sim::static_load(model, rd, q0, std::vector<char>(model.legs.size(), 1), 1.0, gravity);
+  nlohmann::json is = {{"foot_force_N", standing.foot_force}, {"feet_body_m", nlohmann::json::array()}};
+  for (const auto& f : feet) is["feet_body_m"].push_back({f.x(), f.y(), f.z()});
+  b["inverse_statics"] = is;
+  return b;
+}
+
+}  // namespace
+
 void place_rig(BulletRig& rig, const dsl::LoadedScenario& loaded, const model::Model& model, const std::vector<double>& q0) {
   const auto& s = loaded.scenario;
   const auto& w = s.walking;
   const double radius = s.dynamics.feet.active().radius.si;
-  std::vector<Eigen::Vector3d> feet;
+  const std::vector<Eigen::Vector3d> feet = sim::feet_in_body(model, q0);
   double reach = 0;
-  for (const auto& leg : model.legs) {
-    std::vector<double> ql(q0.begin() + leg.first_joint, q0.begin() + leg.first_joint + leg.dof());
-    feet.push_back(kinematics::forward_kinematics(leg, ql).body_frame[4]);
+  for (const auto& leg : model.legs)
     reach = std::max(reach, leg.attachment.norm() + leg.l1.norm() + leg.l2.norm() + leg.l3.norm() + leg.l4.norm());
-  }
   // The height at which the lowest foot (over the terrain under it) just touches.
   double touch = -1e9;
   for (const auto& f : feet) touch = std::max(touch, rig.terrain.height(f.x(), f.y()) - f.z() + radius);
@@ -235,9 +239,7 @@ void place_rig(BulletRig& rig, const dsl::LoadedScenario& loaded, const model::M
       break;
     }
   }
-  rig.model = &model;
-  rig.q0 = q0;
-  rig.standing = sim::static_load(model, rig.dynamics, q0, std::vector<char>(model.legs.size(), 1), 1.0, s.dynamics.gravity.si);
+  rig.balance = start_balance(model, rig.dynamics, q0, feet, s.dynamics.gravity.si);
   rig.bullet->restart_from(q0, body, gauge);
 }
 

@@ -14,7 +14,6 @@
 #include "sim/foot_ground_contact.h"
 #include "sim/inverse_statics.h"
 #include "sim/robot_dynamics.h"
-#include "sim/static_balance.h"
 #include "sim/sensor_model.h"
 #include "sim/terrain.h"
 
@@ -33,9 +32,9 @@ class BulletRig final : public PlantRig {
   double ground_height = 0;    // body origin height when the feet just touch [m above the ground]
   sim::StaticLoad load;        // what the precharge was computed for
   sim::Precharge precharge;
-  const model::Model* model = nullptr;
-  std::vector<double> q0;      // the start pose
-  sim::StaticLoad standing;    // the whole weight on all six feet at q0 (the balance report)
+  // The start pose's balance (place_rig): the robot's centre of mass, both tripods' stability
+  // margins and the inverse statics of standing, body frame; metrics["balance"] and dynamics.json.
+  nlohmann::json balance = nlohmann::json::object();
 
   BulletRig(sim::RobotDynamics d, const pneumatics::PneumaticModel* pm, sim::Terrain t);
 
@@ -50,9 +49,6 @@ class BulletRig final : public PlantRig {
   std::vector<seam::ContactEvent> contact_events() const override { return bullet->contact_events(); }
   void add_metrics(nlohmann::json& metrics) const override;
   void write_files(const record::RunFolder& run) const override;
-  // The whole robot's centre of mass, both tripods' stability margins and the inverse statics of
-  // the start pose (body frame, inches), for metrics and dynamics.json.
-  nlohmann::json balance_json() const;
 
  private:
   std::vector<record::SignalId> line_p_, contact_, load_, q_true_, qdot_true_;

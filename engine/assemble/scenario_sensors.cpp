@@ -72,12 +72,12 @@ std::unique_ptr<sim::SensorModel> scenario_sensor_model(const dsl::LoadedScenari
     std::vector<model::AdcMap> maps = model::adc_maps(*table, model);
     for (auto& m : maps) m = sim::SensorModel::rescaled(m, kTableFullCount, cfg.bits);
     std::string shifted;
+    const double full = std::ldexp(1.0, cfg.bits) - 1;  // the highest count
     if (s.robot.sensors->rezero)
       for (const auto& leg : model.legs)
         for (int j = 0; j < leg.dof(); ++j) {
           const auto& rom = leg.rom[static_cast<std::size_t>(j)];
           auto& m = maps[static_cast<std::size_t>(leg.first_joint + j)];
-          const double full = std::pow(2.0, cfg.bits) - 1;
           if (const double shift = rezero(m, rom.min, rom.max, full); shift != 0)
             shifted += fmt::format("{}{}.{} by {:+.1f} counts", shifted.empty() ? "" : ", ", leg.name, leg.joints[static_cast<std::size_t>(j)],
                                    shift * kTableFullCount / full);

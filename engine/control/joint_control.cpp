@@ -51,6 +51,13 @@ std::array<double, 4> joint_duties(double u, double flexion, double deadband) {
   return {0.0, d, d, 0.0};
 }
 
+std::array<double, 2> reflex_minimums(const pneumatics::PneumaticModel& pm, int joint, std::optional<double> q) {
+  const auto& flexor = pm.lines[static_cast<std::size_t>(2 * joint)];
+  const auto& extensor = pm.lines[static_cast<std::size_t>(2 * joint + 1)];
+  if (!q) return {flexor.reflex_pressure_gauge, extensor.reflex_pressure_gauge};
+  return {flexor.reflex_pressure_at(*q), extensor.reflex_pressure_at(*q)};
+}
+
 void apply_reflex(std::array<double, 4>& duties, const double p_gauge[2], const double p_min[2], double gain) {
   for (int role = 0; role < 2; ++role) {
     if (p_min[role] <= 0.0 || p_gauge[role] >= p_min[role]) continue;
@@ -68,8 +75,8 @@ void compute_duties(const pneumatics::PneumaticModel& pm, const ControllerSettin
     const double u = joint_demand(c.kind, c.gains[j], demand[j], feedback[j]);
     auto d = joint_duties(u, pm.joints[j].flexion, c.deadband);
     if (c.reflex) {
-      const double p_min[2] = {pm.lines[2 * j].reflex_pressure_at(feedback[j].q), pm.lines[2 * j + 1].reflex_pressure_at(feedback[j].q)};
-      apply_reflex(d, feedback[j].p_gauge, p_min, c.reflex_gain);
+      const auto p_min = reflex_minimums(pm, static_cast<int>(j), feedback[j].q);
+      apply_reflex(d, feedback[j].p_gauge, p_min.data(), c.reflex_gain);
     }
     std::copy(d.begin(), d.end(), duties.begin() + static_cast<std::ptrdiff_t>(4 * j));
   }

@@ -17,6 +17,7 @@
 // reflex_pressure_at) its outlet is closed and reflex_gain * (p_min - p) / p_min (gauge
 // pressures) is added to its inlet duty: the seed's minimum "added to the actuator pressure".
 #include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -64,6 +65,10 @@ double joint_demand(dsl::JointControlKind kind, const Gains& g, const JointDeman
 std::array<double, 4> joint_duties(double u, double flexion, double deadband);
 
 // The tensioning reflex on one joint's duties.
+// Joint j's two offline reflex minimums [Pa gauge] (flexor, extensor) at angle q; without an
+// angle reading, the largest over the joint's ROM.
+std::array<double, 2> reflex_minimums(const pneumatics::PneumaticModel& pm, int joint, std::optional<double> q);
+
 void apply_reflex(std::array<double, 4>& duties, const double p_gauge[2], const double p_min[2], double gain);
 
 // Every joint: duties in valve_index order (4 per joint).

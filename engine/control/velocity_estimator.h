@@ -24,7 +24,6 @@ class VelocityEstimator {
   // [rad/s]. A reading at or before the previous one's time leaves the estimate as it was.
   double update(int j, double q, double t);
   double estimate(int j) const { return v_.at(static_cast<std::size_t>(j)); }
-  double cutoff_hz() const { return fc_; }
   void reset();  // every joint as before its first reading
 
  private:

@@ -192,12 +192,8 @@ void WalkingController::drive_valves(const seam::Sensors& sensors, seam::Command
     }
     if (c.reflex && js.flexor_pressure && js.extensor_pressure) {
       const double p_gauge[2] = {*js.flexor_pressure - pm.atmosphere, *js.extensor_pressure - pm.atmosphere};
-      const auto& flexor = pm.lines[at(2 * j)];
-      const auto& extensor = pm.lines[at(2 * j + 1)];
-      // The offline minimum where the joint is (without an angle, the largest over the ROM).
-      const double p_min[2] = {js.angle ? flexor.reflex_pressure_at(*js.angle) : flexor.reflex_pressure_gauge,
-                               js.angle ? extensor.reflex_pressure_at(*js.angle) : extensor.reflex_pressure_gauge};
-      apply_reflex(d, p_gauge, p_min, c.reflex_gain);
+      const auto p_min = reflex_minimums(pm, j, js.angle);  // where the joint is
+      apply_reflex(d, p_gauge, p_min.data(), c.reflex_gain);
     }
     cmd.set_duties(j, d);
     std::copy(d.begin(), d.end(), duties_.begin() + static_cast<std::ptrdiff_t>(seam::kValvesPerJoint * j));

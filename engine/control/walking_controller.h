@@ -86,7 +86,6 @@ class WalkingController {
   const gait::CruseGait* cruse() const { return cruse_; }
   void command_speed(double v);     // [m/s]; InputError for the tripod (its period is fixed)
   std::span<const double> duties() const { return duties_; }  // valve_index order; 0 on position joints
-  double velocity_estimate(int joint) const { return rates_.estimate(joint); }  // [rad/s] valve joints; 0 elsewhere
   seam::CommandInterface interface_of(int joint) const { return mode_.at(static_cast<std::size_t>(joint)); }
 
  private:

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "kinematics/forward.h"
 #include "pneumatics/system.h"
+#include "sim/static_balance.h"
 
 namespace blaberus::sim {
 
@@ -14,15 +14,8 @@ using Eigen::Vector3d;
 StaticLoad static_load(const model::Model& model, const RobotDynamics& rd, const std::vector<double>& q,
                        const std::vector<char>& on_ground, double load_share, double gravity) {
   const auto placed = place_links(model, rd, q);
-  std::vector<Vector3d> feet;
-  for (const auto& leg : model.legs) {
-    std::vector<double> ql(q.begin() + leg.first_joint, q.begin() + leg.first_joint + leg.dof());
-    feet.push_back(kinematics::forward_kinematics(leg, ql).body_frame[4]);
-  }
-  // Centre of mass of the whole robot.
-  Vector3d com = rd.body_mass * rd.body_com;
-  for (std::size_t i = 0; i < rd.links.size(); ++i) com += rd.links[i].mass * placed[i].com;
-  com /= rd.total_mass();
+  const std::vector<Vector3d> feet = feet_in_body(model, q);
+  const Vector3d com = robot_com(rd, placed);
   const double W = load_share * rd.total_mass() * gravity;
 
   StaticLoad out;

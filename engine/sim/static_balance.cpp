@@ -12,7 +12,10 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 
 Vector3d robot_com(const model::Model& model, const RobotDynamics& rd, const std::vector<double>& q) {
-  const auto placed = place_links(model, rd, q);
+  return robot_com(rd, place_links(model, rd, q));
+}
+
+Vector3d robot_com(const RobotDynamics& rd, const std::vector<LinkPlacement>& placed) {
   Vector3d c = rd.body_mass * rd.body_com;
   for (std::size_t i = 0; i < rd.links.size(); ++i) c += rd.links[i].mass * placed[i].com;
   return c / rd.total_mass();

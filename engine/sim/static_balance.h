@@ -15,6 +15,8 @@ namespace blaberus::sim {
 
 // The whole robot's centre of mass in the body frame at joint angles q (robot joint order) [m].
 Eigen::Vector3d robot_com(const model::Model& model, const RobotDynamics& rd, const std::vector<double>& q);
+// The same from links already placed at q (place_links()).
+Eigen::Vector3d robot_com(const RobotDynamics& rd, const std::vector<LinkPlacement>& placed);
 
 // Every foot in the body frame at joint angles q, leg order [m].
 std::vector<Eigen::Vector3d> feet_in_body(const model::Model& model, const std::vector<double>& q);

@@ -217,10 +217,11 @@ bool run_joint_step(TaskContext& ctx) {
     metrics.push_back({"mean absolute error after the step, " + w, m.mean_abs_error, "deg", r.reflex ? "smaller with the reflex (fig. 84)" : ""});
     metrics.push_back({"interlock conflicts, " + w, static_cast<double>(r.conflicts), "", ""});
   }
-  metrics.push_back({"reflex pressure at the start, flexor", pm.lines[static_cast<std::size_t>(2 * j)].reflex_pressure_at(cfg.from.si) / 1e3, "kPa gauge", ""});
-  metrics.push_back({"reflex pressure at the start, extensor", pm.lines[static_cast<std::size_t>(2 * j + 1)].reflex_pressure_at(cfg.from.si) / 1e3, "kPa gauge", ""});
-  metrics.push_back({"reflex pressure at the end, flexor", pm.lines[static_cast<std::size_t>(2 * j)].reflex_pressure_at(cfg.to.si) / 1e3, "kPa gauge", ""});
-  metrics.push_back({"reflex pressure at the end, extensor", pm.lines[static_cast<std::size_t>(2 * j + 1)].reflex_pressure_at(cfg.to.si) / 1e3, "kPa gauge", ""});
+  for (const auto& [where, q] : {std::pair{"start", cfg.from.si}, std::pair{"end", cfg.to.si}}) {
+    const auto p_min = control::reflex_minimums(pm, j, q);
+    metrics.push_back({fmt::format("reflex pressure at the {}, flexor", where), p_min[0] / 1e3, "kPa gauge", ""});
+    metrics.push_back({fmt::format("reflex pressure at the {}, extensor", where), p_min[1] / 1e3, "kPa gauge", ""});
+  }
   ctx.run.write_metrics(metrics);
   record::Report rep;
   rep.title = "Joint step: " + loaded.scenario.name;
