@@ -14,7 +14,9 @@
 #include "assemble/scenario_pneumatics.h"
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "pneumatics/muscle_slack.h"
 #include "pneumatics/reflex_budget.h"
+#include "record/signal_scheme.h"
 #include "plot/figure.h"
 #include "record/columns_csv.h"
 #include "tasks/figure_formats.h"
@@ -31,6 +33,7 @@ struct ReflexRun {
   std::string status;
   nlohmann::json metrics;
   analysis::WalkingTrace trace;
+  std::vector<pneumatics::LineSlack> slack;  // the leg's lines: how often slack and buckled
 };
 
 // The scenario with the reflex switched and every muscle type's collapse force scaled.
@@ -41,13 +44,37 @@ dsl::LoadedScenario variant(const dsl::LoadedScenario& loaded, bool reflex, doub
   return v;
 }
 
+// Before the trace takes the joint columns: per line of the leg, how often a muscle was slack or
+// buckled, from the true angles and the line pressures after the settle time.
+std::vector<pneumatics::LineSlack> leg_slack(const dsl::LoadedScenario& v, const TaskContext& ctx, const record::MemorySink& memory,
+                                             const std::string& leg) {
+  const auto pm = assemble::scenario_pneumatics(v, ctx.model, false);
+  auto column = [&](const std::string& name) -> const record::MemorySink::Column& {
+    const auto* c = memory.find(name);
+    if (!c || c->v.empty()) throw RunError(fmt::format("tensioning_reflex: the run did not record '{}'", name));
+    return *c;
+  };
+  std::vector<std::vector<double>> q, p;
+  for (const auto& j : pm.joints) q.push_back(column(record::joint_signal(j.name, "q_true")).v);
+  std::vector<int> lines;
+  for (const auto& line : pm.lines) {
+    p.push_back(column(record::line_signal(line.name, "p_gauge")).v);
+    if (line.name.starts_with(leg + ".")) lines.push_back(static_cast<int>(p.size()) - 1);
+  }
+  const auto& t = *column(record::line_signal(pm.lines.front().name, "p_gauge")).t;
+  const auto first = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), v.scenario.walking.settle.si) - t.begin());
+  return pneumatics::line_slack(pm, q, p, lines, first);
+}
+
 ReflexRun run_one(TaskContext& ctx, bool reflex, double scale) {
   const auto v = variant(ctx.loaded, reflex, scale);
   const auto plan = assemble::plan_gait(v, ctx.model);
   record::SignalRegistry registry;
   const auto& s = v.scenario;
   const int decimation = static_cast<int>(std::llround(s.gait.control_rate.si / s.gait.log_rate.si));
-  assemble::ControllerRun run(v, ctx.model, plan, registry, {decimation, walking_analysed_signals(), {}, s.output.signals});
+  std::vector<std::string> keep = walking_analysed_signals();
+  keep.push_back("line.**");
+  assemble::ControllerRun run(v, ctx.model, plan, registry, {decimation, keep, {}, s.output.signals});
   const auto result = run.run({.duration = s.walking.duration.si,
                                .duration_key = "walking.duration",
                                .stop = &ctx.stop,
@@ -57,6 +84,7 @@ ReflexRun run_one(TaskContext& ctx, bool reflex, double scale) {
   r.scale = scale;
   r.reflex = reflex;
   r.status = std::string(seam::to_string(result.status));
+  r.slack = leg_slack(v, ctx, run.memory(), s.tensioning_reflex.leg);
   r.trace = analysis::walking_trace_from_signals(run.memory(), run.rig().plant().layout(), run.rig().feet_meet_ground());
   r.trace.settle = s.walking.settle.si;
   r.trace.cycle_period = s.gait.generator == dsl::GaitGenerator::Tripod ? s.gait.tripod.period.si : 0.0;
@@ -112,6 +140,10 @@ bool run_tensioning_reflex(TaskContext& ctx) {
   table.header.push_back("reflex");
   for (const auto& j : joint_names) table.header.push_back(j.substr(j.find('.') + 1) + " [deg]");
   table.header.push_back("foot [in]");
+  table.header.push_back("slack, worst line");
+  table.header.push_back("buckled, worst line");
+  table.note = "slack: share of the time some muscle of the line was pushed shorter than it would be free at the line's pressure (below "
+               "the reflex minimum); buckled: pushed beyond its collapse force. Per line in reflex_comparison.json.";
   double base_collapse = 0;
   for (const auto& [name, t] : s.robot.pneumatics->muscle_types) base_collapse = std::max(base_collapse, t.buckling.collapse_force.si);
   std::vector<record::Metric> metrics;
@@ -126,6 +158,15 @@ bool run_tensioning_reflex(TaskContext& ctx) {
     const double foot = json_number(r.metrics["feet"][leg]["mean_norm_in"]);
     j["foot_mean_in"] = foot;
     row.push_back(fmt::format("{:.3f}", foot));
+    double slack = 0, buckled = 0;
+    j["lines"] = nlohmann::json::object();
+    for (const auto& l : r.slack) {
+      j["lines"][l.line] = {{"slack_share", l.slack_share}, {"buckled_share", l.buckled_share}, {"min_gauge_pa", l.min_gauge}};
+      slack = std::max(slack, l.slack_share);
+      buckled = std::max(buckled, l.buckled_share);
+    }
+    row.push_back(fmt::format("{:.1f} %", 100 * slack));
+    row.push_back(fmt::format("{:.1f} %", 100 * buckled));
     table.rows.push_back(std::move(row));
     out["runs"].push_back(j);
   }
@@ -146,6 +187,13 @@ bool run_tensioning_reflex(TaskContext& ctx) {
     metrics.push_back({fmt::format("{} joints whose error shrinks with the reflex, {}", leg, at), static_cast<double>(shrunk), "",
                        fmt::format("all {} (figs. 83-86)", joint_names.size())});
     metrics.push_back({fmt::format("{} foot error with / without the reflex, {}", leg, at), c["foot_error_ratio"].get<double>(), "", "below 1"});
+    auto worst_buckled = [](const ReflexRun& r) {
+      double w = 0;
+      for (const auto& l : r.slack) w = std::max(w, l.buckled_share);
+      return 100 * w;
+    };
+    metrics.push_back({fmt::format("{} time buckled, worst line, without the reflex, {}", leg, at), worst_buckled(runs[i]), "%", ""});
+    metrics.push_back({fmt::format("{} time buckled, worst line, with the reflex, {}", leg, at), worst_buckled(runs[i + 1]), "%", "none"});
     out["by_collapse_scale"].push_back(c);
   }
   // What the reflex costs, offline: per joint's two lines over its range of motion.

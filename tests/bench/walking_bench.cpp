@@ -3,11 +3,14 @@
 // valves + muscles, every signal of a run logged at 100 Hz to signals.csv and kept in memory for
 // the metrics), against the same robot rigid-only on Bullet at the same step (joints held by a PD
 // torque, six foot contacts). The ratio of the two rates is what the muscles, valves, controller
-// and logging cost on top of Bullet.
+// and logging cost on top of Bullet. The seed-faithful preset (seed_ground_walking_tripod.yaml:
+// switching valves integrated at 0.1 ms, P control, eq. 40) runs through the same chain.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <string>
 
 #include "assemble/bullet_rig.h"
 #include "assemble/controller_run.h"
@@ -18,13 +21,16 @@ namespace {
 
 using namespace blaberus;
 
-const dsl::LoadedScenario& scenario() {
-  static const auto loaded = dsl::load_scenario(std::filesystem::path(BLABERUS_SOURCE_DIR) / "scenarios/ground_walking_tripod.yaml");
-  return loaded;
+const dsl::LoadedScenario& load(const char* file) {
+  static std::map<std::string, dsl::LoadedScenario> cache;
+  auto it = cache.find(file);
+  if (it == cache.end()) it = cache.emplace(file, dsl::load_scenario(std::filesystem::path(BLABERUS_SOURCE_DIR) / "scenarios" / file)).first;
+  return it->second;
 }
+const dsl::LoadedScenario& scenario() { return load("ground_walking_tripod.yaml"); }
 
-void BM_WalkingFullChainBullet(benchmark::State& state) {
-  const auto& loaded = scenario();
+void walk(benchmark::State& state, const char* file) {
+  const auto& loaded = load(file);
   const auto model = tasks::compile_and_validate(loaded);
   const auto plan = assemble::plan_gait(loaded, model);
   const auto dir = std::filesystem::temp_directory_path() / "blaberus-walking-bench";
@@ -44,7 +50,10 @@ void BM_WalkingFullChainBullet(benchmark::State& state) {
   state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
   std::filesystem::remove_all(dir);
 }
+void BM_WalkingFullChainBullet(benchmark::State& state) { walk(state, "ground_walking_tripod.yaml"); }
+void BM_WalkingFullChainBulletSeedPreset(benchmark::State& state) { walk(state, "seed_ground_walking_tripod.yaml"); }
 BENCHMARK(BM_WalkingFullChainBullet)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_WalkingFullChainBulletSeedPreset)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_RigidOnlyBullet(benchmark::State& state) {
   const auto& loaded = scenario();

@@ -53,6 +53,16 @@ TEST(PneumaticScenarios, JointStepTracksAndTheReflexCutsTheDelay) {
   EXPECT_EQ(value(m, "interlock conflicts, with reflex"), 0.0);
 }
 
+// Both runs start vented, so every muscle begins pushed shorter than it is free and buckles: the
+// reflex must cut the time the RF lines spend buckled (figures 83-86's cause).
+TEST(PneumaticScenarios, TensioningReflexCutsTheTimeTheRFMusclesSpendBuckled) {
+  const auto m = run_scenario("tensioning_reflex", "--set walking.duration=3s --set 'tensioning_reflex.collapse_scales=[1]'");
+  const double without = value(m, "RF time buckled, worst line, without the reflex, collapse x1");
+  const double with = value(m, "RF time buckled, worst line, with the reflex, collapse x1");
+  EXPECT_GT(without, 5.0);
+  EXPECT_LT(with, 0.6 * without);
+}
+
 TEST(PneumaticScenarios, SwitchingValvesRunTheJointStepToo) {
   const auto m = run_scenario("joint_step", "--set pneumatics.valve_model=switching --set pneumatics.substep=0.1ms");
   EXPECT_LT(std::abs(value(m, "final error, with reflex")), 2.0);
