@@ -51,12 +51,30 @@ double free_contraction(const MuscleType& m, ForceModelKind kind, double p_gauge
   if (model_force(m, kind, p_gauge, lo) <= 0.0) return lo;
   if (model_force(m, kind, p_gauge, hi) > 0.0) return hi;
   if (kind == ForceModelKind::TonduLopez && m.a > 0.0) return std::clamp(1.0 - std::sqrt(m.b / m.a), lo, hi);
-  // Both models fall with contraction over the stroke: bisection is safe and exact enough.
-  for (int i = 0; i < 40; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (model_force(m, kind, p_gauge, mid) > 0.0 ? lo : hi) = mid;
+  if (kind != ForceModelKind::Sarosi) {  // eq. 40 without a closed form (a <= 0): bisection
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (model_force(m, kind, p_gauge, mid) > 0.0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
   }
-  return 0.5 * (lo + hi);
+  // Sarosi falls with contraction over the stroke, so [lo, hi] brackets the root: Newton inside
+  // the bracket (the law's slope is analytic), bisecting whenever a step would leave it. This
+  // runs for every slack muscle at every substep, so it must not take 40 evaluations.
+  const auto& s = m.sarosi;
+  double h = 0.5 * (lo + hi);
+  for (int i = 0; i < 60; ++i) {
+    const double hh = std::max(h, s.h_min);
+    const double ex = std::exp(s.c * hh);
+    const double f = (s.a * p_gauge + s.b) * ex + s.d * p_gauge * hh + s.e * p_gauge + s.f;
+    (f > 0.0 ? lo : hi) = h;
+    const double slope = h > s.h_min ? (s.a * p_gauge + s.b) * s.c * ex + s.d * p_gauge : 0.0;
+    double next = slope < 0.0 ? h - f / slope : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - h) < 1e-13 || hi - lo < 1e-13) return next;
+    h = next;
+  }
+  return h;
 }
 
 namespace {
