@@ -14,9 +14,8 @@
 #include "sim/static_balance.h"
 
 namespace blaberus::assemble {
-namespace {
 
-sim::BulletWorldOptions world_options(const dsl::DynamicsConfig& d) {
+sim::BulletWorldOptions bullet_world_options(const dsl::DynamicsConfig& d) {
   sim::BulletWorldOptions o;
   o.gravity = d.gravity.si;
   o.linear_damping = d.bullet.linear_damping;
@@ -38,6 +37,8 @@ sim::BulletWorldOptions world_options(const dsl::DynamicsConfig& d) {
   o.segment_friction = d.segment_friction;
   return o;
 }
+
+namespace {
 
 sim::BodyMode body_mode(dsl::WalkingMode m) {
   switch (m) {
@@ -153,7 +154,7 @@ std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, co
   BulletRig* r = rig.get();
   r->mode = s.walking.mode;
   sim::BulletPlantOptions o;
-  o.world = world_options(d);
+  o.world = bullet_world_options(d);
   o.mode = body_mode(s.walking.mode);
   o.support_fraction = s.walking.mode == dsl::WalkingMode::Supported ? s.walking.support_fraction : 0.0;
   o.joint_damping = d.joint_damping.si;

@@ -56,6 +56,10 @@ class BulletRig final : public PlantRig {
   record::SignalId air_;
 };
 
+// The Bullet world's options a run of these dynamics uses (solver, damping, feet, the seed's
+// ground as compliant contacts); benchmarks build their rigid-only worlds from the same.
+sim::BulletWorldOptions bullet_world_options(const dsl::DynamicsConfig& d);
+
 // Checks everything a Bullet run needs before a run folder exists: the robot's segments and
 // pneumatics, the terrain, the step and rates. InputError naming the key.
 void validate_bullet_rig(const dsl::LoadedScenario& loaded, const model::Model& model);

@@ -15,6 +15,7 @@
 #include "assemble/bullet_rig.h"
 #include "assemble/controller_run.h"
 #include "assemble/scenario_pneumatics.h"
+#include "record/signal_scheme.h"
 #include "tasks/task.h"
 
 namespace {
@@ -67,9 +68,7 @@ void BM_RigidOnlyBullet(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
     assemble::place_rig(*rig, loaded, model, q0);
-    sim::BulletWorldOptions o;
-    o.foot_radius = loaded.scenario.dynamics.feet.active().radius.si;
-    sim::BulletWorld world(rig->dynamics, o, rig->ground);
+    sim::BulletWorld world(rig->dynamics, assemble::bullet_world_options(loaded.scenario.dynamics), rig->ground);
     world.set_state(rig->bullet->world().body_pose(), q0);
     std::vector<double> tau(q0.size());
     state.ResumeTiming();
@@ -78,9 +77,71 @@ void BM_RigidOnlyBullet(benchmark::State& state) {
       world.step(1e-3, tau, Eigen::Vector3d::Zero());
     }
     simulated += 2.0;
+    state.counters["body_z_end_in"] = world.body_pose().translation().z() / 0.0254;
   }
   state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RigidOnlyBullet)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The same walk without the pneumatic chain: the full chain's own desired joint angles (recorded
+// once, every control tick, from the same start) tracked by a PD torque on the same world. A
+// walking robot's contacts come and go and its feet slide, which a standing one's do not; this
+// baseline has the same contacts, so the ratio to it is what muscles, valves, sensors,
+// controller and logging cost.
+struct RecordedWalk {
+  Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
+  std::vector<double> q0;
+  std::vector<std::vector<double>> q_des;  // [tick][joint]
+};
+
+const RecordedWalk& recorded_walk() {
+  static const RecordedWalk w = [] {
+    const auto& loaded = scenario();
+    const auto model = tasks::compile_and_validate(loaded);
+    const auto plan = assemble::plan_gait(loaded, model);
+    record::SignalRegistry registry;
+    assemble::ControllerRun run(loaded, model, plan, registry, {.log_decimation = 1, .keep = {"joint.*.*.q_des"}});
+    RecordedWalk r;
+    const auto& world = dynamic_cast<assemble::BulletRig&>(run.rig()).bullet->world();
+    r.body = world.body_pose();
+    for (int j = 0; j < model.joint_count(); ++j) r.q0.push_back(world.q(j));
+    run.run({.duration = 2.0, .duration_key = "bench"});
+    const auto& layout = run.rig().plant().layout();
+    std::vector<const std::vector<double>*> cols;
+    for (int j = 0; j < model.joint_count(); ++j) cols.push_back(&run.memory().find(record::joint_signal(layout.joint_name(j), "q_des"))->v);
+    for (std::size_t k = 0; k < cols.front()->size(); ++k) {
+      r.q_des.emplace_back();
+      for (const auto* c : cols) r.q_des.back().push_back((*c)[k]);
+    }
+    return r;
+  }();
+  return w;
+}
+
+void BM_RigidOnlyWalkingBullet(benchmark::State& state) {
+  const auto& loaded = scenario();
+  const auto model = tasks::compile_and_validate(loaded);
+  const auto pm = assemble::scenario_pneumatics(loaded, model, false);
+  auto rig = assemble::make_bullet_rig(loaded, model, &pm);
+  const auto& walk = recorded_walk();
+  const int ticks = static_cast<int>(walk.q_des.size());
+  double simulated = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    sim::BulletWorld world(rig->dynamics, assemble::bullet_world_options(loaded.scenario.dynamics), rig->ground);
+    world.set_state(walk.body, walk.q0);
+    std::vector<double> tau(walk.q0.size());
+    state.ResumeTiming();
+    for (int k = 0; k < ticks; ++k) {
+      const auto& qd = walk.q_des[static_cast<std::size_t>(k)];
+      for (std::size_t j = 0; j < tau.size(); ++j) tau[j] = 40.0 * (qd[j] - world.q(static_cast<int>(j))) - 0.5 * world.qdot(static_cast<int>(j));
+      world.step(1e-3, tau, Eigen::Vector3d::Zero());
+    }
+    simulated += 1e-3 * ticks;
+    state.counters["body_x_end_in"] = (world.body_pose().translation().x() - walk.body.translation().x()) / 0.0254;
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RigidOnlyWalkingBullet)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
