@@ -79,7 +79,7 @@ Node load_file(const fs::path& file, std::vector<fs::path>& stack, const SourceL
 }
 
 void apply_override(Node& root, const Override& o) {
-  const SourceLoc loc{"--set " + o.path, 0, 0};
+  const SourceLoc loc = o.origin.line > 0 ? o.origin : SourceLoc{"--set " + o.path, 0, 0};
   Node value;
   try {
     value = parse_yaml(o.value, "--set " + o.path);

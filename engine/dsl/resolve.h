@@ -13,6 +13,7 @@ namespace blaberus::dsl {
 struct Override {
   std::string path;   // "robot.legs.front.coxa_inclination"
   std::string value;  // YAML text: "0deg", "[1 in, 2 in]", "tripod"
+  SourceLoc origin{}; // where the value was written (a study file); line 0: the command line
 };
 
 // Parses "key.path=value" as given to --set. Throws InputError on a malformed argument.

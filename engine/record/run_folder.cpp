@@ -111,6 +111,13 @@ RunFolder RunFolder::create_exact(const fs::path& requested) {
   return RunFolder(dir, Clock::now());
 }
 
+RunFolder RunFolder::reopen(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_regular_file(dir / "manifest.json", ec))
+    throw InputError(fmt::format("'{}' has no manifest.json: nothing to resume there", dir.string()));
+  return RunFolder(dir, Clock::now());
+}
+
 fs::path RunFolder::subdir(const char* name) const {
   const fs::path p = dir_ / name;
   std::error_code ec;

@@ -40,6 +40,9 @@ class RunFolder {
   // For --out DIR: creates DIR and its parents; an existing empty directory is accepted; an
   // existing non-empty one (or a file) is refused with InputError.
   static RunFolder create_exact(const std::filesystem::path& dir);
+  // A folder that already holds a manifest (a study being resumed): status back to running, the
+  // caller's fields to be set again. InputError when there is no manifest.json.
+  static RunFolder reopen(const std::filesystem::path& dir);
 
   // One owner per folder: two copies would each rewrite the same manifest.
   RunFolder(RunFolder&&) = default;
