@@ -13,6 +13,7 @@ option(BLABERUS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(BLABERUS_WERROR "Treat warnings in our code as errors" OFF)
 option(BLABERUS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(BLABERUS_TESTS "Build the tests" ON)
+option(BLABERUS_MPI "study run --mpi through MPI (OpenMPI from Debian)" ON)
 option(BLABERUS_BENCH "Build the benchmarks" ON)
 
 # Warnings for our code only; third-party headers come in as SYSTEM.

@@ -33,8 +33,20 @@ blaberus_module(assemble DEPS blaberus_sim blaberus_control blaberus_record blab
 blaberus_module(tasks DEPS blaberus_assemble blaberus_analysis blaberus_kinematics blaberus_ik blaberus_gait blaberus_record blaberus_plot
                 blaberus_render blaberus_control)
 
+# Design-variant studies: variants as child processes of the engine's own executable.
+blaberus_module(study DEPS blaberus_tasks blaberus_plot blaberus_render)
+if(BLABERUS_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    target_link_libraries(blaberus_study PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(blaberus_study PRIVATE BLABERUS_WITH_MPI=1)
+  else()
+    message(WARNING "BLABERUS_MPI is on but MPI was not found: `study run --mpi` will refuse to run")
+  endif()
+endif()
+
 add_library(blaberus_engine INTERFACE)
-target_link_libraries(blaberus_engine INTERFACE blaberus_tasks blaberus_urdf)
+target_link_libraries(blaberus_engine INTERFACE blaberus_tasks blaberus_urdf blaberus_study)
 
 add_executable(blaberus cli/main.cpp)
 file(GLOB cli_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")

@@ -20,6 +20,7 @@ void register_commands(CLI::App& app) {
   add_meshes_command(app);
   add_export_command(app);
   add_pneumatics_command(app);
+  add_study_command(app);
 }
 
 }  // namespace blaberus::cli

@@ -30,9 +30,17 @@ struct RunArgs {
   double progress_every = 5;   // seconds between progress lines when stderr is not a terminal
 };
 std::filesystem::path run_scenario(const RunArgs& args);
+}  // namespace blaberus::cli
+namespace blaberus::study {
+struct StudyOptions;
+}
+namespace blaberus::cli {
+// A study file as `blaberus run` and `blaberus study run` run it (stops on SIGINT/SIGTERM).
+int run_study_file(const std::string& file, const study::StudyOptions& options);
 void add_render_command(CLI::App& app);   // render a pose or a run moment
 void add_meshes_command(CLI::App& app);   // meshes generate
 void add_export_command(CLI::App& app);   // export urdf
 void add_pneumatics_command(CLI::App& app);  // pneumatics fit
+void add_study_command(CLI::App& app);    // study run, study merge
 
 }  // namespace blaberus::cli

@@ -9,6 +9,7 @@
 #include "dsl/scenario.h"
 #include "model/model.h"
 #include "record/run_folder.h"
+#include "study/study_runner.h"
 #include "tasks/task.h"
 
 namespace blaberus::cli {
@@ -72,7 +73,21 @@ void add_run_command(CLI::App& app) {
                 "seconds between progress lines when stderr is not a terminal (a log, a batch job)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 86400.0));
-  c->callback([args] { run_scenario(*args); });
+  c->callback([args] {
+    // A study file runs as `blaberus study run` does with its defaults.
+    if (study::is_study_file(args->scenario)) {
+      if (!args->sets.empty())
+        throw InputError(SourceLoc{"--set", 0, 0}, "", "a study takes no --set", "put settings for every variant in the study's `set:`");
+      study::StudyOptions o;
+      o.out = args->out;
+      o.output_root = args->output_root;
+      o.quiet = args->quiet;
+      o.progress_every = args->progress_every;
+      set_exit_code(run_study_file(args->scenario, o));
+      return;
+    }
+    run_scenario(*args);
+  });
 }
 
 }  // namespace blaberus::cli

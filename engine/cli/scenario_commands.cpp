@@ -9,6 +9,7 @@
 #include "mesh/robot_meshes.h"
 #include "model/model.h"
 #include "pneumatics/pneumatic_model.h"
+#include "study/study_runner.h"
 #include "tasks/task.h"
 
 namespace blaberus::cli {
@@ -60,7 +61,10 @@ void run_validate(const ScenarioArgs& a) {
   int bad = 0;
   for (const auto& f : a.files) {
     try {
-      if (a.robot || looks_like_robot_file(f)) {
+      if (!a.robot && study::is_study_file(f)) {
+        const auto plan = study::checked_study(f, true);
+        fmt::print("{}: ok (study, {} variants of {})\n", f, plan.variants.size(), plan.base.filename().string());
+      } else if (a.robot || looks_like_robot_file(f)) {
         check_robot(f, a.sets);
         fmt::print("{}: ok (robot file)\n", f);
       } else {

@@ -1,0 +1,219 @@
+#include "study/study_summary.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "common/atomic_file.h"
+#include "common/errors.h"
+#include "plot/figure.h"
+#include "render/image.h"
+
+namespace blaberus::study {
+namespace fs = std::filesystem;
+namespace {
+
+struct Row {
+  const Variant* v = nullptr;
+  VariantOutcome outcome;
+  std::vector<std::optional<double>> values;  // per chosen metric
+};
+
+nlohmann::json read_metrics(const fs::path& dir) {
+  std::ifstream in(dir / "metrics.json");
+  if (!in) return nlohmann::json::object();
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return nlohmann::json::object();
+  }
+}
+
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return q + "\"";
+}
+
+std::string md_cell(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c == '\n' ? ' ' : c);
+  return out;
+}
+
+// A value's leading number ("6 rad^-1" -> 6) for the figures' x axis.
+std::optional<double> leading_number(const std::string& s) {
+  const char* b = s.c_str();
+  char* e = nullptr;
+  const double v = std::strtod(b, &e);
+  if (e == b || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::string safe_name(const std::string& s) {
+  std::string o;
+  for (char c : s) o += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return o;
+}
+
+void write_figures(const StudyPlan& plan, const StudyLayout& layout, const std::vector<Row>& rows, const std::vector<std::string>& units) {
+  if (plan.swept_keys.empty() || plan.metrics.empty() || rows.empty()) return;
+  const std::string xkey = plan.swept_keys.front();
+  std::error_code ec;
+  fs::create_directories(layout.dir / "figures", ec);
+  bool numeric = true;
+  for (const auto& r : rows) numeric = numeric && leading_number(r.v->settings.front().value).has_value();
+  for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
+    plot::Figure f;
+    f.title = fmt::format("{} ({})", plan.metrics[m], plan.name);
+    f.legend_place = plot::Figure::LegendPlace::Inside;
+    f.xlabel = numeric ? xkey : xkey + " (variant index)";
+    f.ylabel = units[m].empty() ? plan.metrics[m] : fmt::format("{} [{}]", plan.metrics[m], units[m]);
+    std::map<std::string, plot::Series> groups;  // by the other swept keys' values
+    std::vector<double> fx;
+    double ymin = INFINITY;
+    for (const auto& r : rows)
+      if (r.values[m]) ymin = std::min(ymin, *r.values[m]);
+    for (const auto& r : rows) {
+      const double x = numeric ? *leading_number(r.v->settings.front().value) : r.v->index;
+      if (r.outcome.status != "complete" || !r.values[m]) {
+        fx.push_back(x);
+        continue;
+      }
+      std::string label;
+      for (std::size_t k = 1; k < r.v->settings.size(); ++k) {
+        const auto& key = r.v->settings[k].key;
+        label += (label.empty() ? "" : ", ") + key.substr(key.rfind('.') + 1) + " = " + r.v->settings[k].value;
+      }
+      auto& s = groups[label];
+      s.label = label.empty() ? plan.metrics[m] : label;
+      s.style = plot::Series::LinePoints;
+      s.x.push_back(x);
+      s.y.push_back(*r.values[m]);
+    }
+    for (auto& [label, s] : groups) f.series.push_back(std::move(s));
+    if (!fx.empty()) {
+      // Failed variants sit on the lowest value drawn (or 0 when none completed), in black.
+      plot::Series failed{"failed", fx, std::vector<double>(fx.size(), std::isfinite(ymin) ? ymin : 0.0), plot::Series::Points, 6, 3.0};
+      f.series.push_back(std::move(failed));
+    }
+    plot::save_figure(f, layout.dir / "figures" / safe_name(plan.metrics[m]));
+  }
+}
+
+void write_contact_sheet(const StudyPlan& plan, const StudyLayout& layout, const std::vector<Row>& rows) {
+  std::vector<render::Image> cells;
+  std::vector<std::string> captions;
+  for (const auto& r : rows) {
+    const fs::path snaps = layout.variant_dir(*r.v) / "snapshots";
+    std::error_code ec;
+    if (!fs::is_directory(snaps, ec)) continue;
+    std::vector<fs::path> pngs;
+    for (const auto& e : fs::directory_iterator(snaps, ec))
+      if (e.path().extension() == ".png") pngs.push_back(e.path());
+    if (pngs.empty()) continue;
+    std::sort(pngs.begin(), pngs.end());
+    cells.push_back(render::fit_into(render::read_png(pngs.front()), 320, 240));
+    std::string caption = fmt::format("{}:", r.v->index);
+    for (const auto& s : r.v->settings) caption += " " + s.value;
+    captions.push_back(caption);
+  }
+  if (cells.empty()) return;
+  (void)plan;
+  render::write_png(render::contact_sheet(cells, captions, std::min<int>(4, static_cast<int>(cells.size()))), layout.dir / "contact_sheet.png");
+}
+
+}  // namespace
+
+SummaryCounts write_summary(const StudyPlan& plan, const StudyLayout& layout, const std::vector<int>& indices) {
+  std::vector<Row> rows;
+  std::vector<std::string> units(plan.metrics.size());
+  SummaryCounts counts;
+  for (const int i : indices) {
+    Row r;
+    r.v = &plan.variants.at(static_cast<std::size_t>(i));
+    r.outcome = read_outcome(layout, *r.v);
+    // Messages name the variant's folder; inside the summary it is relative to the study.
+    for (std::string::size_type p; (p = r.outcome.message.find(layout.dir.string())) != std::string::npos;)
+      r.outcome.message.replace(p, layout.dir.string().size(), ".");
+    const auto metrics = r.outcome.status == "complete" ? read_metrics(layout.variant_dir(*r.v)) : nlohmann::json::object();
+    for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
+      const auto it = metrics.find(plan.metrics[m]);
+      if (it != metrics.end() && it->is_object() && (*it)["value"].is_number()) {
+        r.values.push_back((*it)["value"].get<double>());
+        if (units[m].empty() && (*it)["unit"].is_string()) units[m] = (*it)["unit"].get<std::string>();
+      } else {
+        r.values.push_back(std::nullopt);
+      }
+    }
+    ++counts.variants;
+    const auto& st = r.outcome.status;
+    (st == "complete" ? counts.complete : st == "failed" ? counts.failed : st == "interrupted" ? counts.interrupted : counts.missing)++;
+    rows.push_back(std::move(r));
+  }
+
+  std::string csv = "variant,id";
+  for (const auto& k : plan.swept_keys) csv += "," + csv_cell(k);
+  csv += ",status,exit_status";
+  for (std::size_t m = 0; m < plan.metrics.size(); ++m) csv += "," + csv_cell(units[m].empty() ? plan.metrics[m] : plan.metrics[m] + " [" + units[m] + "]");
+  csv += ",message\n";
+  std::string md = fmt::format("# Study {}\n\n{}{}Base scenario `{}`; {} variant(s): {} complete, {} failed, {} interrupted, {} not run.\n\n",
+                               plan.name, plan.description, plan.description.empty() ? "" : "\n\n", plan.base.filename().string(),
+                               counts.variants, counts.complete, counts.failed, counts.interrupted, counts.missing);
+  md += "| variant | id |";
+  for (const auto& k : plan.swept_keys) md += " " + md_cell(k) + " |";
+  md += " status |";
+  for (std::size_t m = 0; m < plan.metrics.size(); ++m) md += " " + md_cell(plan.metrics[m]) + (units[m].empty() ? "" : " [" + units[m] + "]") + " |";
+  md += "\n|--:|:--|";
+  for (std::size_t k = 0; k < plan.swept_keys.size(); ++k) md += "--:|";
+  md += ":--|";
+  for (std::size_t m = 0; m < plan.metrics.size(); ++m) md += "--:|";
+  md += "\n";
+  std::vector<std::string> notes;
+  for (const auto& r : rows) {
+    csv += fmt::format("{},{}", r.v->index, r.v->id);
+    md += fmt::format("| {} | `{}` |", r.v->index, r.v->id);
+    for (const auto& s : r.v->settings) {
+      csv += "," + csv_cell(s.value);
+      md += " " + md_cell(s.value) + " |";
+    }
+    csv += "," + r.outcome.status + "," + (r.outcome.exit_code >= 0 ? std::to_string(r.outcome.exit_code) : "");
+    md += " " + r.outcome.status + " |";
+    for (const auto& val : r.values) {
+      csv += "," + (val ? fmt::format("{:.17g}", *val) : "");
+      md += " " + (val ? fmt::format("{:.4g}", *val) : "") + " |";
+    }
+    csv += "," + csv_cell(r.outcome.message) + "\n";
+    md += "\n";
+    if (r.outcome.status != "complete") notes.push_back(fmt::format("- variant {} `{}` {}: {}", r.v->index, r.v->id, r.outcome.status, r.outcome.message));
+  }
+  for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
+    bool any = false;
+    for (const auto& r : rows) any = any || r.values[m].has_value();
+    if (!any && counts.complete > 0) notes.push_back(fmt::format("- no complete variant reports a metric named '{}' (see a variant's metrics.json)", plan.metrics[m]));
+  }
+  if (!notes.empty()) {
+    md += "\n";
+    for (const auto& n : notes) md += n + "\n";
+  }
+  write_file_atomic(layout.dir / "summary.csv", csv);
+  write_figures(plan, layout, rows, units);
+  write_contact_sheet(plan, layout, rows);
+  if (!plan.swept_keys.empty() && !plan.metrics.empty()) {
+    md += "\n## Figures\n\n";
+    for (const auto& m : plan.metrics) md += fmt::format("![{}](figures/{}.png)\n", m, safe_name(m));
+  }
+  if (fs::exists(layout.dir / "contact_sheet.png")) md += "\n![variants](contact_sheet.png)\n";
+  write_file_atomic(layout.dir / "summary.md", md);
+  write_file_atomic(layout.dir / "report.md", md);  // what every output folder offers to read first
+  return counts;
+}
+
+}  // namespace blaberus::study
