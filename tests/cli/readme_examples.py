@@ -65,6 +65,13 @@ try:
     os.symlink(exe, os.path.join(work, "build", "release", "blaberus"))
     for cmd in commands:
         argv = shlex.split(cmd)
+        # `mpirun ... ./build/release/blaberus ...` runs blaberus under MPI: the same checks.
+        if argv[0] == "mpirun" and "./build/release/blaberus" in argv:
+            launcher, argv = argv[: argv.index("./build/release/blaberus")], argv[argv.index("./build/release/blaberus") :]
+            if os.geteuid() == 0 and "--allow-run-as-root" not in launcher:
+                launcher.insert(1, "--allow-run-as-root")
+        else:
+            launcher = []
         if argv[0] != "./build/release/blaberus":
             fail(f"an example that is not a blaberus command: {cmd}")
             continue
@@ -87,7 +94,7 @@ try:
                 glob_free += sorted(glob.glob(os.path.join(work, a)))
             else:
                 glob_free.append(a)
-        r = subprocess.run(glob_free, cwd=work, capture_output=True, text=True)
+        r = subprocess.run(launcher + glob_free, cwd=work, capture_output=True, text=True)
         if r.returncode != 0:
             fail(f"exit {r.returncode}: {cmd}\n{r.stdout[-2000:]}{r.stderr[-2000:]}")
             continue
@@ -95,7 +102,7 @@ try:
             with open(os.path.join(work, redirect), "w") as f:
                 f.write(r.stdout)
         # What each kind of command must have produced.
-        if argv[1] == "run" or argv[1:3] == ["ik", "train"]:
+        if argv[1] == "run" or argv[1:3] in (["ik", "train"], ["study", "run"]):
             out = argv[argv.index("--out") + 1] if "--out" in argv else None
             if out is None:
                 new = set(os.listdir(os.path.join(work, "output"))) - runs_before
@@ -140,7 +147,7 @@ for row in re.findall(r"^\| `(blaberus [^|]*?)` (?:/ `(blaberus [^|]*?)` )?\|", 
         form = form.replace("\x00", "|")
         words = form.split()[1:]
         sub = [w for w in words[:2] if re.fullmatch(r"[a-z]+", w)]
-        if len(sub) == 2 and sub[1] not in ("solve", "train", "generate", "urdf", "fit"):
+        if len(sub) == 2 and sub[1] not in ("solve", "train", "generate", "urdf", "fit", "run", "merge"):
             sub = sub[:1]
         h = subprocess.run([exe, *sub, "--help"], capture_output=True, text=True)
         if h.returncode != 0:
