@@ -74,7 +74,22 @@ void write_figures(const StudyPlan& plan, const StudyLayout& layout, const std::
     plot::Figure f;
     f.title = fmt::format("{} ({})", plan.metrics[m], plan.name);
     f.legend_place = plot::Figure::LegendPlace::Inside;
-    f.xlabel = numeric ? xkey : xkey + " (variant index)";
+    // The unit the values are written in ("6 rad^-1" -> rad^-1), when they share one.
+    std::string xunit;
+    if (numeric) {
+      const auto unit_of = [](const std::string& v) {
+        const char* b = v.c_str();
+        char* e = nullptr;
+        std::strtod(b, &e);
+        auto i = static_cast<std::size_t>(e - b);
+        while (i < v.size() && v[i] == ' ') ++i;
+        return v.substr(i);
+      };
+      xunit = unit_of(rows.front().v->settings.front().value);
+      for (const auto& r : rows)
+        if (unit_of(r.v->settings.front().value) != xunit) xunit.clear();
+    }
+    f.xlabel = !numeric ? xkey + " (variant index)" : xunit.empty() ? xkey : xkey + " [" + xunit + "]";
     f.ylabel = units[m].empty() ? plan.metrics[m] : fmt::format("{} [{}]", plan.metrics[m], units[m]);
     std::map<std::string, plot::Series> groups;  // by the other swept keys' values
     std::vector<double> fx;

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A variant that fails (a divergence guard no motion passes) is recorded failed with its message
-# and exit status; the other variants complete; the study exits non-zero and says failed.
+# and exit status; the other variants complete (and their snapshots make the contact sheet); the
+# study exits non-zero and says failed.
 source "$(dirname "$0")/lib/preamble.bash" "$@"
 set +e
 "$exe" study run tests/data/studies/one_fails.yaml --out "$tmp/s" --jobs 2 --quiet 2>"$tmp/err"
@@ -17,5 +18,8 @@ assert rows[1]["RF mean foot position error [in]"] == "" and rows[0]["RF mean fo
 m = json.load(open(f"{d}/manifest.json"))
 assert m["status"] == "failed" and "1 of 3" in m["error"], m
 assert "failed" in open(f"{d}/summary.md").read()
+import os  # the two complete variants rendered: their snapshots make the contact sheet
+assert os.path.getsize(f"{d}/contact_sheet.png") > 5000
+assert "contact_sheet.png" in open(f"{d}/report.md").read()
 PY
 echo "study_failing_variant: marked failed, the rest complete, exit 1"
