@@ -70,6 +70,8 @@ try:
             launcher, argv = argv[: argv.index("./build/release/blaberus")], argv[argv.index("./build/release/blaberus") :]
             if os.geteuid() == 0 and "--allow-run-as-root" not in launcher:
                 launcher.insert(1, "--allow-run-as-root")
+            if "--oversubscribe" not in launcher:  # a machine with fewer cores than ranks
+                launcher.insert(1, "--oversubscribe")
         else:
             launcher = []
         if argv[0] != "./build/release/blaberus":
