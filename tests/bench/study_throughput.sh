@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Study throughput (a benchmark, not a test): the shipped air_walking_gains study (six 4 s air
-# walking variants) run with 1 and with 2 variant processes, alternating, ROUNDS times; prints
-# variants per hour of each and the speed-up. Run it on an idle machine with a Release build:
+# Study throughput (a benchmark, not a test): the shipped air_walking_gains study with each of its
+# six variants walking 20 s (the air walking scenario's own length, not the study's 4 s), run with
+# 1 and with 2 variant processes, alternating, ROUNDS times; prints variants per hour of each and
+# the speed-up. Run it on an idle machine with a Release build:
 #   bash tests/bench/study_throughput.sh build/release/blaberus [ROUNDS]
 set -euo pipefail
 exe="$(realpath "$1")"
@@ -9,7 +10,10 @@ rounds="${2:-3}"
 cd "$(dirname "$0")/../.."
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-study=scenarios/studies/air_walking_gains.yaml
+study="$tmp/air_walking_gains_20s.yaml"
+sed -e "s|walking.duration: 4 s|walking.duration: 20 s|" -e "s|base: ../air_walking_tripod.yaml|base: $PWD/scenarios/air_walking_tripod.yaml|" \
+  scenarios/studies/air_walking_gains.yaml >"$study"
+grep -q "walking.duration: 20 s" "$study" || { echo "the shipped study no longer sets walking.duration: 4 s" >&2; exit 1; }
 declare -A total=([1]=0 [2]=0)
 for r in $(seq 1 "$rounds"); do
   for jobs in 1 2; do
