@@ -96,7 +96,10 @@ try:
                 glob_free += sorted(glob.glob(os.path.join(work, a)))
             else:
                 glob_free.append(a)
-        r = subprocess.run(launcher + glob_free, cwd=work, capture_output=True, text=True)
+        env = dict(os.environ)
+        if launcher:  # OpenMPI's unloaded plugins leak where LSan cannot name them: see study_shards_mpi.sh
+            env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + ":detect_leaks=0"
+        r = subprocess.run(launcher + glob_free, cwd=work, capture_output=True, text=True, env=env)
         if r.returncode != 0:
             fail(f"exit {r.returncode}: {cmd}\n{r.stdout[-2000:]}{r.stderr[-2000:]}")
             continue

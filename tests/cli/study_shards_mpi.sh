@@ -12,7 +12,10 @@ study=tests/data/studies/two_keys.yaml
 cmp "$tmp/local/summary.csv" "$tmp/merged/summary.csv" || fail "merged shards differ from the local study"
 grep -q '"status": "complete"' "$tmp/merged/manifest.json" || fail "merged manifest not complete"
 command -v mpirun >/dev/null || fail "mpirun is not installed (openmpi-bin)"
-mpirun --allow-run-as-root --oversubscribe -np 2 "$exe" study run "$study" --out "$tmp/mpi" --mpi --quiet \
+# Under the sanitizers, OpenMPI's runtime leaves allocations of plugins it has unloaded (LSan
+# cannot name their library to suppress them): the leak check is off for these ranks and their
+# variants only; every other check stays on, and the same variants leak-check in the local run.
+ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" mpirun --allow-run-as-root --oversubscribe -np 2 "$exe" study run "$study" --out "$tmp/mpi" --mpi --quiet \
   || fail "the MPI study exited $?"
 cmp "$tmp/local/summary.csv" "$tmp/mpi/summary.csv" || fail "the MPI study differs from the local study"
 echo "study_shards_mpi: local, merged shards and 2 MPI ranks give one summary"
