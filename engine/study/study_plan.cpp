@@ -62,16 +62,12 @@ const Node& need(const Node& n, const char* key, const std::string& where) {
   return *v;
 }
 
-// "0.1 s/rad" -> 0.1 and "s/rad": ranges and random samples step the number and keep the unit.
+// Ranges and random samples step the number and keep the unit.
 std::pair<double, std::string> number_and_unit(const Node& n, const std::string& where) {
   if (!n.is_scalar()) bad(n.loc, where, "expected a number with its unit, e.g. 0.1 s/rad");
-  const char* begin = n.scalar.c_str();
-  char* end = nullptr;
-  const double v = std::strtod(begin, &end);
-  if (end == begin || !std::isfinite(v)) bad(n.loc, where, "'" + n.scalar + "' does not start with a number");
-  std::string unit(end);
-  while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
-  return {v, unit};
+  const auto nu = split_number_unit(n.scalar);
+  if (!nu) bad(n.loc, where, "'" + n.scalar + "' does not start with a number");
+  return {nu->value, nu->unit};
 }
 
 std::string with_unit(double v, const std::string& unit) {
@@ -172,6 +168,16 @@ std::string variant_id(const std::vector<Setting>& settings) {
 }
 
 }  // namespace
+
+std::optional<NumberAndUnit> split_number_unit(const std::string& text) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  if (end == begin || !std::isfinite(v)) return std::nullopt;
+  std::string unit(end);
+  while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
+  return NumberAndUnit{v, unit};
+}
 
 bool is_study_file(const fs::path& file) {
   try {

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,14 @@ struct StudyPlan {
   std::vector<Variant> variants;
   std::string fingerprint;      // base and every variant id: which study a folder holds
 };
+
+// A value's leading number and the unit written after it ("0.1 s/rad" -> {0.1, "s/rad"}); empty
+// when the text does not start with a finite number.
+struct NumberAndUnit {
+  double value = 0;
+  std::string unit;
+};
+std::optional<NumberAndUnit> split_number_unit(const std::string& text);
 
 // Whether a YAML file is a study (its top-level `task` is `study`). Never throws.
 bool is_study_file(const std::filesystem::path& file);

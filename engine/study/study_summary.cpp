@@ -48,15 +48,6 @@ std::string md_cell(const std::string& s) {
   return out;
 }
 
-// A value's leading number ("6 rad^-1" -> 6) for the figures' x axis.
-std::optional<double> leading_number(const std::string& s) {
-  const char* b = s.c_str();
-  char* e = nullptr;
-  const double v = std::strtod(b, &e);
-  if (e == b || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
 std::string safe_name(const std::string& s) {
   std::string o;
   for (char c : s) o += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
@@ -69,26 +60,15 @@ void write_figures(const StudyPlan& plan, const StudyLayout& layout, const std::
   std::error_code ec;
   fs::create_directories(layout.dir / "figures", ec);
   bool numeric = true;
-  for (const auto& r : rows) numeric = numeric && leading_number(r.v->settings.front().value).has_value();
+  for (const auto& r : rows) numeric = numeric && split_number_unit(r.v->settings.front().value).has_value();
   for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
     plot::Figure f;
     f.title = fmt::format("{} ({})", plan.metrics[m], plan.name);
     f.legend_place = plot::Figure::LegendPlace::Inside;
     // The unit the values are written in ("6 rad^-1" -> rad^-1), when they share one.
-    std::string xunit;
-    if (numeric) {
-      const auto unit_of = [](const std::string& v) {
-        const char* b = v.c_str();
-        char* e = nullptr;
-        std::strtod(b, &e);
-        auto i = static_cast<std::size_t>(e - b);
-        while (i < v.size() && v[i] == ' ') ++i;
-        return v.substr(i);
-      };
-      xunit = unit_of(rows.front().v->settings.front().value);
-      for (const auto& r : rows)
-        if (unit_of(r.v->settings.front().value) != xunit) xunit.clear();
-    }
+    std::string xunit = numeric ? split_number_unit(rows.front().v->settings.front().value)->unit : "";
+    for (const auto& r : rows)
+      if (numeric && split_number_unit(r.v->settings.front().value)->unit != xunit) xunit.clear();
     f.xlabel = !numeric ? xkey + " (variant index)" : xunit.empty() ? xkey : xkey + " [" + xunit + "]";
     f.ylabel = units[m].empty() ? plan.metrics[m] : fmt::format("{} [{}]", plan.metrics[m], units[m]);
     std::map<std::string, plot::Series> groups;  // by the other swept keys' values
@@ -97,7 +77,7 @@ void write_figures(const StudyPlan& plan, const StudyLayout& layout, const std::
     for (const auto& r : rows)
       if (r.values[m]) ymin = std::min(ymin, *r.values[m]);
     for (const auto& r : rows) {
-      const double x = numeric ? *leading_number(r.v->settings.front().value) : r.v->index;
+      const double x = numeric ? split_number_unit(r.v->settings.front().value)->value : r.v->index;
       if (r.outcome.status != "complete" || !r.values[m]) {
         fx.push_back(x);
         continue;
