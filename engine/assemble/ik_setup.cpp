@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <optional>
 #include <system_error>
 
 #include "common/errors.h"
+#include "ik/network_cache.h"
 #include "ik/weights_file.h"
 
 namespace blaberus::assemble {
@@ -23,6 +25,88 @@ ik::MmpOptions mmp_options(const dsl::MmpConfig& cfg, const model::LegModel& leg
   return o;
 }
 
+namespace {
+
+const std::string& named_file(const dsl::IkWeightsConfig& w, const std::string& type) {
+  return type == "front" ? w.front : type == "middle" ? w.middle : w.rear;
+}
+
+const dsl::GridBoxConfig& cache_box(const dsl::IkCacheConfig& c, const std::string& type) {
+  return type == "front" ? c.front : type == "middle" ? c.middle : c.rear;
+}
+
+// The weights file named for the leg's type, loaded (nullopt: none named). A missing or
+// invalid file is an InputError at the key that names it, then at the file.
+std::optional<ik::NetworkWeights> load_named(const dsl::LoadedScenario& loaded, const model::LegModel& leg) {
+  const std::string& file = named_file(loaded.scenario.ik.weights, leg.type);
+  if (file.empty()) return std::nullopt;
+  const std::string key = "ik.weights." + leg.type;
+  const auto path = dsl::path_from_key(loaded, key, file);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(dsl::source_of(loaded, key), key, "weights file '" + file + "' not found", "looked for " + path.string());
+  try {
+    return ik::load_weights(path);
+  } catch (const InputError& e) {
+    std::vector<Diagnostic> d{{dsl::source_of(loaded, key), key, "weights file '" + file + "' is not a valid weights file", ""}};
+    d.insert(d.end(), e.diagnostics().begin(), e.diagnostics().end());
+    throw InputError(std::move(d));
+  }
+}
+
+// check_fits at the key that named the file.
+void check_named_fits(const dsl::LoadedScenario& loaded, const model::Model& model, const model::LegModel& leg, const ik::NetworkWeights& w) {
+  const std::string key = "ik.weights." + leg.type;
+  const std::string& file = named_file(loaded.scenario.ik.weights, leg.type);
+  try {
+    ik::check_fits(w, leg, model, dsl::path_from_key(loaded, key, file).string());
+  } catch (const InputError& e) {
+    std::vector<Diagnostic> d{{dsl::source_of(loaded, key), key, "weights file '" + file + "' does not fit leg " + leg.name, ""}};
+    d.insert(d.end(), e.diagnostics().begin(), e.diagnostics().end());
+    throw InputError(std::move(d));
+  }
+}
+
+bool fits(const model::Model& model, const model::LegModel& leg, const ik::NetworkWeights& w) {
+  try {
+    ik::check_fits(w, leg, model, "");
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+ik::GridBox to_box(const dsl::GridBoxConfig& b) {
+  return {{b.x[0].si, b.y[0].si, b.z[0].si}, {b.x[1].si, b.y[1].si, b.z[1].si}, b.spacing.si};
+}
+
+ik::NetworkWeights network_from_cache(const dsl::LoadedScenario& loaded, const model::Model& model, const std::string& type) {
+  const auto& c = loaded.scenario.ik.cache;
+  const auto& leg = ik::right_leg_of_type(model, type);
+  const auto folder = c.folder.empty() ? ik::default_cache_folder() : dsl::path_from_key(loaded, "ik.cache.folder", c.folder);
+  const auto cached = ik::cached_network(folder, leg, model.rom_set, cache_settings(loaded, leg), [&](const std::string& key) {
+    fmt::print(stderr, "note: training a {}-leg IK network for this geometry (cache key {}, in {}); later runs load it\n", type, key, folder.string());
+  });
+  return cached.weights;
+}
+
+}  // namespace
+
+ik::LegTrainingSettings cache_settings(const dsl::LoadedScenario& loaded, const model::LegModel& leg) {
+  const auto& c = loaded.scenario.ik.cache;
+  ik::LegTrainingSettings s;
+  s.box = to_box(cache_box(c, leg.type));
+  s.mmp = mmp_options(loaded.scenario.ik.mmp, leg);
+  s.training.hidden = c.hidden > 0 ? c.hidden : ik::seed_hidden_size(leg.type);
+  s.training.seed = c.seed;
+  s.training.validation_fraction = c.validation_fraction;
+  s.training.max_iterations = c.max_iterations;
+  s.training.max_validation_fails = c.max_validation_fails;
+  s.training.restarts = c.restarts;
+  s.rom_margin = c.rom_margin.si;
+  return s;
+}
+
 void check_ik_config(const dsl::LoadedScenario& loaded, const model::Model& model, const std::vector<std::string>& legs,
                      std::vector<Diagnostic>& diags) {
   const auto& ik = loaded.scenario.ik;
@@ -39,7 +123,19 @@ void check_ik_config(const dsl::LoadedScenario& loaded, const model::Model& mode
     const auto* leg = model.find_leg(l);
     if (!leg) continue;
     try {
-      make_leg_solver(loaded, model, *leg, dsl::IkMethod::Nn);
+      if (!ik.cache.train) {
+        make_leg_solver(loaded, model, *leg, dsl::IkMethod::Nn);
+        continue;
+      }
+      // With the cache a file that does not fit is fine (the run trains one); one that is
+      // missing or broken is still a mistake, and the box must hold enough targets.
+      load_named(loaded, *leg);
+      const auto& b = cache_box(ik.cache, leg->type);
+      const std::string key = "ik.cache." + leg->type;
+      if (b.x[0].si > b.x[1].si || b.y[0].si > b.y[1].si || b.z[0].si > b.z[1].si)
+        diags.push_back({dsl::source_of(loaded, key), key, "a range is written [max, min]", "write [min, max]"});
+      else if (const auto n = ik::grid_targets(to_box(b)).size(); n < 50)
+        diags.push_back({dsl::source_of(loaded, key), key, fmt::format("the box has only {} grid points", n), "use a larger box or a smaller spacing"});
     } catch (const InputError& e) {
       diags.insert(diags.end(), e.diagnostics().begin(), e.diagnostics().end());
     }
@@ -50,34 +146,17 @@ ik::LegSolver make_leg_solver(const dsl::LoadedScenario& loaded, const model::Mo
                               dsl::IkMethod method) {
   const auto& ik = loaded.scenario.ik;
   if (method == dsl::IkMethod::Mmp) return ik::LegSolver::mmp(leg, mmp_options(ik.mmp, leg));
-  const std::string& file = leg.type == "front" ? ik.weights.front : leg.type == "middle" ? ik.weights.middle : ik.weights.rear;
-  const std::string key = "ik.weights." + leg.type;
-  if (file.empty())
-    throw InputError(dsl::source_of(loaded, "ik.method"), key, "leg " + leg.name + " uses IK method nn but no " + leg.type + " weights file is named",
-                     "set ik.weights." + leg.type + " (trained with `blaberus ik train`) or use ik.method: mmp");
-  const auto path = dsl::path_from_key(loaded, key, file);
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(dsl::source_of(loaded, key), key, "weights file '" + file + "' not found", "looked for " + path.string());
-  // Problems inside the weights file are reported at the file, after one line at the scenario
-  // key that named it.
-  auto at_key = [&](const InputError& e, const std::string& what) {
-    std::vector<Diagnostic> d{{dsl::source_of(loaded, key), key, "weights file '" + file + "' " + what, ""}};
-    d.insert(d.end(), e.diagnostics().begin(), e.diagnostics().end());
-    return InputError(std::move(d));
-  };
-  ik::NetworkWeights w;
-  try {
-    w = ik::load_weights(path);
-  } catch (const InputError& e) {
-    throw at_key(e, "is not a valid weights file");
+  auto named = load_named(loaded, leg);
+  if (ik.cache.train) {
+    if (named && fits(model, leg, *named)) return ik::LegSolver::network(leg, std::move(*named));
+    return ik::LegSolver::network(leg, network_from_cache(loaded, model, leg.type));
   }
-  try {
-    ik::check_fits(w, leg, model, path.string());
-  } catch (const InputError& e) {
-    throw at_key(e, "does not fit leg " + leg.name);
-  }
-  return ik::LegSolver::network(leg, std::move(w));
+  if (!named)
+    throw InputError(dsl::source_of(loaded, "ik.method"), "ik.weights." + leg.type,
+                     "leg " + leg.name + " uses IK method nn but no " + leg.type + " weights file is named",
+                     "set ik.weights." + leg.type + " (trained with `blaberus ik train`), ik.cache.train: true, or ik.method: mmp");
+  check_named_fits(loaded, model, leg, *named);
+  return ik::LegSolver::network(leg, std::move(*named));
 }
 
 }  // namespace blaberus::assemble

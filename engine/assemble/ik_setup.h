@@ -6,6 +6,7 @@
 
 #include "dsl/scenario.h"
 #include "ik/leg_solver.h"
+#include "ik/leg_training.h"
 #include "ik/mmp.h"
 #include "model/model.h"
 
@@ -17,6 +18,9 @@ ik::MmpOptions mmp_options(const dsl::MmpConfig& cfg, const model::LegModel& leg
 // missing or unfitting weights files), as diagnostics.
 void check_ik_config(const dsl::LoadedScenario& loaded, const model::Model& model, const std::vector<std::string>& legs,
                      std::vector<Diagnostic>& diags);
+
+// How `ik.cache` trains the network of this (right-side) leg's type.
+ik::LegTrainingSettings cache_settings(const dsl::LoadedScenario& loaded, const model::LegModel& leg);
 
 // One solver per named leg, as the scenario's `ik:` block says (InputError if it does not fit).
 ik::LegSolver make_leg_solver(const dsl::LoadedScenario& loaded, const model::Model& model, const model::LegModel& leg,

@@ -2,6 +2,7 @@
 // Scenario keys of inverse kinematics: the IK method a scenario uses (`ik:`), and the tasks
 // that build reachable-point grids, train networks and run the seed's validation study.
 #include <array>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -41,18 +42,6 @@ struct IkWeightsConfig {
   }
 };
 
-struct IkConfig {
-  IkMethod method = IkMethod::Mmp;
-  IkWeightsConfig weights;
-  MmpConfig mmp;
-  template <class A>
-  void visit(A& a) {
-    a.field("method", method, "how joint angles are found for foot targets: nn | mmp");
-    a.field("weights", weights, "network weights files per leg type (method nn)");
-    a.field("mmp", mmp, "settings of the Modified Moore-Penrose solver");
-  }
-};
-
 // A Cartesian box of foot targets in a leg's BC frame (right-side leg; left legs mirror y).
 struct GridBoxConfig {
   std::array<Length, 2> x{inches(-12), inches(2)};
@@ -65,6 +54,53 @@ struct GridBoxConfig {
     a.field("y", y, "y range [min, max] (right-side leg)", {.required = true, .min = "-1 m", .max = "1 m"});
     a.field("z", z, "z range [min, max]", {.required = true, .min = "-1 m", .max = "1 m"});
     a.field("spacing", spacing, "distance between grid points", {.min = "0.01 in", .max = "10 in"});
+  }
+};
+
+// Networks trained for the leg type's own geometry when the named weights file does not fit it
+// (a design variant), cached outside the run folders (ik/network_cache.h).
+struct IkCacheConfig {
+  bool train = false;
+  std::string folder;  // "" : $BLABERUS_IK_CACHE, else $XDG_CACHE_HOME/blaberus/ik, else ~/.cache/blaberus/ik
+  // The boxes of the shipped ik_train scenarios: they cover the walking paths' foot targets.
+  GridBoxConfig front{{inches(-1), inches(9)}, {inches(-11.25), inches(-8.75)}, {inches(-10), inches(-4)}, inches(0.5)};
+  GridBoxConfig middle{{inches(-10), inches(0)}, {inches(-13.25), inches(-10.75)}, {inches(-9.5), inches(-5.5)}, inches(0.5)};
+  GridBoxConfig rear{{inches(-15), inches(-9)}, {inches(-11.25), inches(-8.75)}, {inches(-9.5), inches(-5.5)}, inches(0.5)};
+  int hidden = 0;
+  int max_iterations = 400;
+  int max_validation_fails = 25;
+  int restarts = 2;
+  double validation_fraction = 0.15;
+  Angle rom_margin = degrees(10);
+  std::uint64_t seed = 1;
+  template <class A>
+  void visit(A& a) {
+    a.field("train", train, "with method nn: train (once, then cached) a network for each leg type whose weights file does not fit its geometry, or names none");
+    a.field("folder", folder, "cache folder, relative to this file; default $BLABERUS_IK_CACHE, else $XDG_CACHE_HOME/blaberus/ik, else ~/.cache/blaberus/ik");
+    a.field("front", front, "grid of foot targets the front network is trained on");
+    a.field("middle", middle, "grid of foot targets the middle network is trained on");
+    a.field("rear", rear, "grid of foot targets the rear network is trained on");
+    a.field("hidden", hidden, "hidden-layer size; 0: the seed's 15 / 12 / 9", {.min = "0", .max = "64"});
+    a.field("max_iterations", max_iterations, "Levenberg-Marquardt iterations", {.min = "1", .max = "100000"});
+    a.field("max_validation_fails", max_validation_fails, "stop after this many iterations without a better validation error", {.min = "1", .max = "100000"});
+    a.field("restarts", restarts, "independent initialisations; the lowest validation error wins", {.min = "1", .max = "100"});
+    a.field("validation_fraction", validation_fraction, "share of grid solutions held out for validation", {.min = "0", .max = "0.5"});
+    a.field("rom_margin", rom_margin, "grid solutions up to this far outside the ROM are kept for training", {.min = "0 deg", .max = "90 deg"});
+    a.field("seed", seed, "training seed (part of the cache key: the same key gives the same weights)");
+  }
+};
+
+struct IkConfig {
+  IkMethod method = IkMethod::Mmp;
+  IkWeightsConfig weights;
+  MmpConfig mmp;
+  IkCacheConfig cache;
+  template <class A>
+  void visit(A& a) {
+    a.field("method", method, "how joint angles are found for foot targets: nn | mmp");
+    a.field("weights", weights, "network weights files per leg type (method nn)");
+    a.field("mmp", mmp, "settings of the Modified Moore-Penrose solver");
+    a.field("cache", cache, "networks trained for the geometry when a weights file does not fit it (design variants)");
   }
 };
 

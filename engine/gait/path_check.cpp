@@ -54,8 +54,8 @@ std::string PathIssue::str() const {
     need = "no pose within the ROM plus margin reaches it";
   else
     need = fmt::format("needs {} {:.2f} deg outside its ROM", joint, result.excess * 180 / std::numbers::pi);
-  return fmt::format("leg {}: point {} ({:.3f}, {:.3f}, {:.3f}) in of the {}: {}", leg, index, point.x() / in, point.y() / in,
-                     point.z() / in, what, need);
+  return fmt::format("leg {}: point {} of the {}, at ({:.3f}, {:.3f}, {:.3f}) in: {}", leg, index, what, point.x() / in, point.y() / in,
+                     point.z() / in, need);
 }
 
 void check_points(const WorkspaceCheck& ws, const std::vector<Eigen::Vector3d>& points, const std::string& what,

@@ -7,6 +7,7 @@
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "common/hash.h"
 
 namespace blaberus::ik {
 namespace {
@@ -156,6 +157,7 @@ NetworkWeights load_weights(const std::filesystem::path& file) {
   }
   w.rom_set = c.optional_text(doc, "rom_set", "");
   w.fingerprint = c.optional_text(doc, "model_fingerprint", "");
+  if (c.get(doc, "leg_fingerprint", "", false)) w.leg_fingerprint = c.optional_text(doc, "leg_fingerprint", "");
   if (const json* u = c.get(doc, "units", "")) {
     w.input_unit = c.text(*u, "input", "/units");
     w.output_unit = c.text(*u, "output", "/units");
@@ -212,6 +214,7 @@ json weights_to_json(const NetworkWeights& w) {
   j["joints"] = w.joints;
   j["rom_set"] = w.rom_set ? json(*w.rom_set) : json(nullptr);
   j["model_fingerprint"] = w.fingerprint ? json(*w.fingerprint) : json(nullptr);
+  if (w.leg_fingerprint) j["leg_fingerprint"] = *w.leg_fingerprint;
   std::string conv;
   for (const auto& [value, name] : dsl::EnumNames<model::AngleConvention>::names)
     if (value == w.convention) conv = name;
@@ -241,6 +244,32 @@ bool same_joints(const NetworkWeights& w, const model::LegModel& leg) {
   return a == b && std::adjacent_find(a.begin(), a.end()) == a.end();
 }
 
+std::string leg_fingerprint(const model::LegModel& leg) {
+  Fnv1a64 h;
+  h.add(model::kAngleConventionId);
+  h.add(leg.type);
+  for (const auto* v : {&leg.l1, &leg.l2, &leg.l3, &leg.l4})
+    for (int i = 0; i < 3; ++i) h.add((*v)(i));
+  for (const auto* rs : {&leg.c01, &leg.c12})
+    for (const auto& r : *rs) {
+      h.add(std::string(1, "xyz"[static_cast<int>(r.axis)]));
+      h.add(static_cast<double>(r.joint));
+      h.add(r.angle);
+    }
+  for (std::size_t j = 0; j < leg.joints.size(); ++j) {
+    h.add(leg.joints[j]);
+    h.add(leg.rom[j].min);
+    h.add(leg.rom[j].max);
+  }
+  return h.hex();
+}
+
+const model::LegModel& right_leg_of_type(const model::Model& m, const std::string& type) {
+  for (const auto& l : m.legs)
+    if (l.side == model::Side::Right && l.type == type) return l;
+  throw InputError("the robot has no right-side " + type + " leg");
+}
+
 void check_fits(const NetworkWeights& w, const model::LegModel& leg, const model::Model& m, const std::string& file) {
   std::vector<Diagnostic> problems;
   auto fail = [&](const std::string& key, const std::string& msg) {
@@ -259,9 +288,15 @@ void check_fits(const NetworkWeights& w, const model::LegModel& leg, const model
   }
   if (w.rom_set && *w.rom_set != m.rom_set)
     fail("/rom_set", "network was trained for ROM set '" + *w.rom_set + "', the model uses '" + m.rom_set + "'; retrain or choose that ROM set");
-  if (w.fingerprint && *w.fingerprint != m.fingerprint)
+  if (w.leg_fingerprint) {
+    const std::string here = leg_fingerprint(right_leg_of_type(m, leg.type));
+    if (*w.leg_fingerprint != here)
+      fail("/leg_fingerprint", "network was trained for a " + leg.type + " leg " + *w.leg_fingerprint + ", this robot's is " + here +
+                                   " (its geometry or ROM changed); retrain with `blaberus ik train` or set ik.cache.train: true");
+  } else if (w.fingerprint && *w.fingerprint != m.fingerprint) {
     fail("/model_fingerprint", "network was trained for model " + *w.fingerprint + ", this model is " + m.fingerprint +
-                                   " (geometry or ROM changed); retrain with `blaberus ik train`");
+                                   " (geometry or ROM changed); retrain with `blaberus ik train` or set ik.cache.train: true");
+  }
   if (!problems.empty()) throw InputError(problems);
 }
 

@@ -4,17 +4,11 @@
 #include <fmt/format.h>
 
 #include "common/version.h"
-#include "ik/training.h"
+#include "ik/leg_training.h"
 #include "assemble/ik_setup.h"
 #include "tasks/ik_support.h"
 
 namespace blaberus::tasks {
-namespace {
-
-int seed_hidden_size(const std::string& type) { return type == "front" ? 15 : type == "middle" ? 12 : 9; }
-
-}  // namespace
-
 std::filesystem::path ik_train_install_path(const dsl::LoadedScenario& loaded) {
   return dsl::path_from_key(loaded, "ik_train.weights_out", loaded.scenario.ik_train.weights_out);
 }
@@ -41,62 +35,34 @@ void validate_ik_train(const dsl::LoadedScenario& loaded, const model::Model& mo
 bool run_ik_train(TaskContext& ctx) {
   const auto& t = ctx.loaded.scenario.ik_train;
   const auto& leg = ctx.model.leg(t.leg);
-  const auto mmp = assemble::mmp_options(ctx.loaded.scenario.ik.mmp, leg);
-  const auto grid = ik::solve_grid(leg, grid_box(t.box), mmp, &ctx.stop,
-                                   [&](std::size_t d, std::size_t n) { ctx.progress.update("MMP grid " + t.leg, d, n); });
+  ik::LegTrainingSettings s;
+  s.box = grid_box(t.box);
+  s.mmp = assemble::mmp_options(ctx.loaded.scenario.ik.mmp, leg);
+  s.training.hidden = t.hidden > 0 ? t.hidden : ik::seed_hidden_size(leg.type);
+  s.training.seed = ctx.loaded.scenario.seed;
+  s.training.validation_fraction = t.validation_fraction;
+  s.training.max_iterations = t.max_iterations;
+  s.training.max_validation_fails = t.max_validation_fails;
+  s.training.restarts = t.restarts;
+  s.rom_margin = t.rom_margin.si;
+  const auto trained_leg = ik::train_leg(
+      leg, s, &ctx.stop, [&](std::size_t d, std::size_t n) { ctx.progress.update("MMP grid " + t.leg, d, n); },
+      [&](int i, int n) { ctx.progress.update("train " + leg.type, static_cast<std::size_t>(i), static_cast<std::size_t>(n)); });
   ctx.progress.finish();
-  if (ctx.stop) return false;
+  if (trained_leg.stopped) return false;
+  const auto& grid = trained_leg.grid;
+  const auto& trained = trained_leg.trained;
+  const auto& opts = s.training;
   write_grid_csv(ctx.run.file("ik_grid_" + t.leg + ".csv"), leg, grid);
   const auto figure = write_grid_figure(ctx, leg, grid, "ik_grid_" + t.leg);
 
-  // Training data: targets solved on target, joints at most rom_margin outside the ROM (the
-  // seed's own paths leave it by about 3.5 deg at their ends).
-  std::vector<const ik::GridPoint*> kept;
-  for (const auto& g : grid)
-    if (g.result.on_target() && g.result.rom_excess <= t.rom_margin.si) kept.push_back(&g);
-  if (kept.size() < 50)
-    throw RunError(fmt::format("only {} of {} grid targets are reachable: too few to train on; move the box into the workspace", kept.size(), grid.size()));
-  Eigen::MatrixXd x(static_cast<Eigen::Index>(kept.size()), 3), y(static_cast<Eigen::Index>(kept.size()), leg.dof());
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    x.row(static_cast<Eigen::Index>(i)) = kept[i]->target.transpose();
-    y.row(static_cast<Eigen::Index>(i)) = kept[i]->result.q.transpose();
-  }
-  ik::TrainingOptions opts;
-  opts.hidden = t.hidden > 0 ? t.hidden : seed_hidden_size(leg.type);
-  opts.seed = ctx.loaded.scenario.seed;
-  opts.validation_fraction = t.validation_fraction;
-  opts.max_iterations = t.max_iterations;
-  opts.max_validation_fails = t.max_validation_fails;
-  opts.restarts = t.restarts;
-  const auto trained = ik::train_network(x, y, opts, &ctx.stop, [&](int i, int n) { ctx.progress.update("train " + leg.type, static_cast<std::size_t>(i), static_cast<std::size_t>(n)); });
-  ctx.progress.finish();
-  if (ctx.stop) return false;
-
-  ik::NetworkWeights w;
-  w.leg_type = leg.type;
-  w.joints = leg.joints;
-  w.rom_set = ctx.model.rom_set;
+  ik::NetworkWeights w = ik::weights_of(leg, ctx.model.rom_set, s, trained_leg);
   w.fingerprint = ctx.model.fingerprint;
-  w.network = trained.network;
+  w.leg_fingerprint = ik::leg_fingerprint(ik::right_leg_of_type(ctx.model, leg.type));
   w.source = fmt::format("trained by blaberus {} ({}) from scenario {}", kEngineVersion, kGitHash, ctx.loaded.file.filename().string());
   const double deg = 180.0 / M_PI;
   std::vector<double> val_max;
   for (Eigen::Index i = 0; i < trained.validation_max_abs.size(); ++i) val_max.push_back(trained.validation_max_abs(i) * deg);
-  w.training = {{"leg", t.leg},
-                {"grid", {{"x_in", {t.box.x[0].si / 0.0254, t.box.x[1].si / 0.0254}},
-                          {"y_in", {t.box.y[0].si / 0.0254, t.box.y[1].si / 0.0254}},
-                          {"z_in", {t.box.z[0].si / 0.0254, t.box.z[1].si / 0.0254}},
-                          {"spacing_in", t.box.spacing.si / 0.0254},
-                          {"targets", grid.size()}}},
-                {"samples", {{"train", trained.train_samples}, {"validation", trained.validation_samples}}},
-                {"rom_margin_deg", t.rom_margin.si * deg},
-                {"seed", opts.seed},
-                {"hidden", opts.hidden},
-                {"iterations", trained.iterations},
-                {"train_rmse_deg", trained.train_rmse * deg},
-                {"validation_rmse_deg", trained.validation_rmse * deg},
-                {"validation_max_abs_deg", val_max},
-                {"optimiser", "Levenberg-Marquardt (Eigen unsupported/LevenbergMarquardt), early stop on the validation set"}};
   ik::save_weights(w, ctx.run.file("weights.json"));
 
   std::vector<record::Metric> metrics{
@@ -117,7 +83,7 @@ bool run_ik_train(TaskContext& ctx) {
   rep.summary = fmt::format("Leg {} ({} type), ROM set '{}', model {}. {} of {} MMP grid targets kept (on target, at most {:g} deg "
                             "outside the ROM); {} held out for validation. Weights: weights.json (`blaberus ik train` installs it "
                             "as {}).",
-                            t.leg, leg.type, ctx.model.rom_set, ctx.model.fingerprint, kept.size(), grid.size(),
+                            t.leg, leg.type, ctx.model.rom_set, ctx.model.fingerprint, trained_leg.kept, grid.size(),
                             t.rom_margin.si * deg, trained.validation_samples, t.weights_out);
   rep.metrics = metrics;
   rep.figures = {figure};

@@ -119,6 +119,20 @@ TEST(IkNetwork, NetworkThatDoesNotFitTheLegIsRefused) {
   const auto variant = test::robot5("", {dsl::parse_override("robot.legs.front.femur=5.9in"),
                                          dsl::parse_override("robot.legs.front.table_lengths=[4.452in, 5.036in, 5.9in, 5.80in]")});
   EXPECT_THROW(ik::check_fits(front, variant.leg("RF"), variant, "f"), InputError);
+  // The shipped files name their leg type's fingerprint: a front-leg variant keeps the middle
+  // and rear networks (their legs did not change) and loses only the front one.
+  const auto middle = ik::load_weights(ik_file("robot5_middle.json"));
+  ASSERT_TRUE(middle.leg_fingerprint.has_value());
+  EXPECT_NO_THROW(ik::check_fits(middle, variant.leg("RM"), variant, "m"));
+  EXPECT_NO_THROW(ik::check_fits(middle, variant.leg("LM"), variant, "m"));
+  const auto middle_variant = test::robot5("", {dsl::parse_override("robot.legs.middle.tibia=6.7in"),
+                                                dsl::parse_override("robot.legs.middle.table_lengths=[4.15in, 4.334in, 7.16in, 6.7in]")});
+  try {
+    ik::check_fits(middle, middle_variant.leg("RM"), middle_variant, "m");
+    ADD_FAILURE() << "a middle network was accepted for another middle-leg geometry";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/leg_fingerprint"), std::string::npos) << e.what();
+  }
 }
 
 TEST(IkNetwork, TrainingIsReproducibleAndLearns) {
