@@ -136,10 +136,12 @@ struct MuscleConfig {
   std::string type;
   Length nominal_length;
   double contraction_at_reference = 0.10;
+  std::optional<Length> moment_arm;  // this muscle's own arm at its joint; default: its line's
   std::vector<MuscleSpanConfig> also_spans;
   template <class A>
   void visit(A& a) {
     a.field("type", type, "a key of pneumatics.muscle_types", {.required = true});
+    a.field("moment_arm", moment_arm, "this muscle's moment arm at the line's joint; default: the line's, else the joint's", {.min = "0 m", .max = "0.5 m"});
     a.field("nominal_length", nominal_length, "rest length l0 (unloaded, unpressurised)", {.required = true, .min = "1 mm", .max = "5 m"});
     a.field("contraction_at_reference", contraction_at_reference, "contraction when the joints are at their reference angles", {.min = "-0.2", .max = "0.5"});
     a.field("also_spans", also_spans, "further joints this muscle crosses (a two-joint muscle)");
@@ -150,9 +152,11 @@ struct MuscleConfig {
 struct PressureLineConfig {
   std::vector<MuscleConfig> muscles;
   Volume tube_volume{3.0e-6};
+  std::optional<Length> moment_arm;  // flexor and extensor may differ (the seed's front beta, 10.3.3)
   template <class A>
   void visit(A& a) {
     a.field("muscles", muscles, "the muscles on this line (one pressure for all)", {.required = true});
+    a.field("moment_arm", moment_arm, "moment arm of this line's muscles; default: the joint's moment_arm", {.min = "0 m", .max = "0.5 m"});
     a.field("tube_volume", tube_volume, "volume of the tube from the valves to the muscles", {.min = "0 m^3", .max = "1 L"});
   }
 };
@@ -166,7 +170,7 @@ struct JointActuationConfig {
   std::optional<Pressure> reflex_pressure_gauge;
   template <class A>
   void visit(A& a) {
-    a.field("moment_arm", moment_arm, "moment arm r of eq. 44", {.required = true, .min = "0 m", .max = "0.5 m"});
+    a.field("moment_arm", moment_arm, "moment arm r of eq. 44, both lines (shorthand; a line's or muscle's own moment_arm overrides it)", {.min = "0 m", .max = "0.5 m"});
     a.field("reference_angle", reference_angle, "joint angle (engine convention, right leg) where the lever is perpendicular to the muscles", {.required = true, .min = "-360 deg", .max = "360 deg"});
     a.field("flexion", flexion, "the flexor turns the joint towards positive or negative angles (right leg)");
     a.field("efficiency", efficiency, "fraction of the predicted torque that reaches the joint (seed: 100 %)", {.min = "0", .max = "1"});

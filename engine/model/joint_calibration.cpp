@@ -233,7 +233,7 @@ void check_rom_fits(const JointCalibrationTable& table, const Model& model, cons
     if (leg_rom != set->second.end())
       if (auto jr = leg_rom->second.find(joint_name); jr != leg_rom->second.end()) range = &jr->second;
     if (!range) {
-      diags.push_back({at_row(table, r), rom_key, fmt::format("ROM set '{}' has no range for {}", rom_set, r.joint)});
+      diags.push_back({at_row(table, r), rom_key, fmt::format("ROM set '{}' has no range for {}", rom_set, r.joint), ""});
       continue;
     }
     const AdcMap& map = maps[static_cast<std::size_t>(ref.leg->first_joint + ref.j)];

@@ -125,8 +125,12 @@ PneumaticModel compile_pneumatics(const dsl::PneumaticsConfig& cfg, const model:
           c.error("robot.pneumatics.joints." + leg.type, "no actuation for joint '" + leg.joints[static_cast<std::size_t>(j)] + "' of the " + leg.type + " legs",
                   "every joint needs a flexor and an extensor line");
         pm.joints.push_back(act);
-        pm.lines.push_back({jname + ".flexor", gj, {}, 0, 0});
-        pm.lines.push_back({jname + ".extensor", gj, {}, 0, 0});
+        for (const char* role : {".flexor", ".extensor"}) {
+          PressureLine empty;
+          empty.name = jname + role;
+          empty.joint = gj;
+          pm.lines.push_back(std::move(empty));
+        }
         continue;
       }
       const double mirror = leg.mirror_sign[static_cast<std::size_t>(j)];
@@ -152,7 +156,10 @@ PneumaticModel compile_pneumatics(const dsl::PneumaticsConfig& cfg, const model:
           }
           m.l0 = mc.nominal_length.si;
           m.h_ref = mc.contraction_at_reference;
-          m.spans.push_back({gj, ja->moment_arm.si, ja->reference_angle.si, role == 0 ? flex : -flex, mirror, ja->efficiency});
+          const double arm = mc.moment_arm ? mc.moment_arm->si : lc.moment_arm ? lc.moment_arm->si : ja->moment_arm.si;
+          if (!(arm > 0))
+            c.error(mpath, "the muscle has no moment arm", "give the joint's moment_arm (both lines), the line's, or the muscle's");
+          m.spans.push_back({gj, arm, ja->reference_angle.si, role == 0 ? flex : -flex, mirror, ja->efficiency});
           for (std::size_t s = 0; s < mc.also_spans.size(); ++s) {
             const auto& sc = mc.also_spans[s];
             const int sj = leg.joint_index(sc.joint);

@@ -56,6 +56,45 @@ TEST(PneumaticModel, TwoMusclesOnOneLineShareItsPressureAndAddTheirTorque) {
               ext.dead_volume + 2 * muscle_volume(pm.types[0], pm.force_model, m.l0, muscle_contraction(m, q.data())), 1e-15);
 }
 
+// The seed's front beta (10.3.3): the extensor mounted on a smaller moment arm than the flexor.
+void front_beta_arms_differ(dsl::RobotConfig& c) {
+  auto& beta = c.pneumatics->joints["front"]["beta"];
+  beta.flexor.moment_arm = dsl::inches(1.0);
+  beta.extensor.moment_arm = dsl::inches(0.5);
+}
+
+TEST(PneumaticModel, FlexorAndExtensorOfAJointCanHaveTheirOwnMomentArms) {
+  const auto base = pneumatic_robot5(dsl::ForceModelKind::Sarosi, test::without_buckling);
+  const auto arms = pneumatic_robot5(dsl::ForceModelKind::Sarosi, [](dsl::RobotConfig& c) {
+    test::without_buckling(c);
+    front_beta_arms_differ(c);
+  });
+  const int j = joint_named(arms.pm, "RF.beta");
+  ASSERT_GE(j, 0);
+  const auto& flex = arms.pm.lines[static_cast<std::size_t>(2 * j)].muscles[0];
+  const auto& ext = arms.pm.lines[static_cast<std::size_t>(2 * j + 1)].muscles[0];
+  EXPECT_DOUBLE_EQ(flex.spans[0].moment_arm, 0.0254);
+  EXPECT_DOUBLE_EQ(ext.spans[0].moment_arm, 0.0127);
+  // The joint's own moment_arm is the shorthand for both: untouched joints keep it.
+  const int cf = joint_named(arms.pm, "RF.cf");
+  EXPECT_DOUBLE_EQ(arms.pm.lines[static_cast<std::size_t>(2 * cf + 1)].muscles[0].spans[0].moment_arm,
+                   base.pm.lines[static_cast<std::size_t>(2 * cf + 1)].muscles[0].spans[0].moment_arm);
+  // The same tension turns the joint half as hard through the extensor's half arm, and its
+  // length changes half as fast with the angle.
+  const auto q = mid_rom(arms.pm);
+  std::vector<double> tf(arms.pm.joints.size(), 0.0), te(arms.pm.joints.size(), 0.0);
+  add_muscle_torque(flex, 100.0, q.data(), tf.data());
+  add_muscle_torque(ext, 100.0, q.data(), te.data());
+  EXPECT_NEAR(std::abs(te[static_cast<std::size_t>(j)]), 0.5 * std::abs(tf[static_cast<std::size_t>(j)]) *
+                  std::cos(q[static_cast<std::size_t>(j)] - ext.spans[0].reference) / std::cos(q[static_cast<std::size_t>(j)] - flex.spans[0].reference), 1e-12);
+  EXPECT_LT(tf[static_cast<std::size_t>(j)] * te[static_cast<std::size_t>(j)], 0.0);
+  auto dq = q;
+  dq[static_cast<std::size_t>(j)] += 1e-4;
+  const double flex_rate = muscle_contraction(flex, dq.data()) - muscle_contraction(flex, q.data());
+  const double ext_rate = muscle_contraction(ext, dq.data()) - muscle_contraction(ext, q.data());
+  EXPECT_NEAR(std::abs(ext_rate / flex_rate), 0.5, 1e-3);
+}
+
 void add_two_joint_muscle(dsl::RobotConfig& c) {
   auto& m = c.pneumatics->joints["front"]["cf"].flexor.muscles[0];
   m.also_spans.push_back({"ft", dsl::inches(0.5), dsl::degrees(0), dsl::Flexion::Positive});
@@ -156,6 +195,8 @@ TEST(PneumaticModel, BadReferencesAreInputErrorsNamingTheKey) {
                "also_spans[0].joint", "no joint 'tarsus'");
   expect_error([](dsl::RobotConfig& c) { c.pneumatics->muscle_types["dmsp20"].sarosi.reset(); }, "robot.pneumatics.muscle_types.dmsp20",
                "no sarosi coefficients");
+  expect_error([](dsl::RobotConfig& c) { c.pneumatics->joints["front"]["cf"].moment_arm = dsl::inches(0); },
+               "robot.pneumatics.joints.front.cf.flexor.muscles[0]", "no moment arm");
 }
 
 }  // namespace
