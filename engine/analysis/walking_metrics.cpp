@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -301,6 +302,37 @@ json contacts(const WalkingTrace& tr) {
   return {{"counts", counts}, {"total", total}, {"events", events}};
 }
 
+// Lowest height above the ground of each clearance point per leg, over the window's commanded
+// swing and stance samples, and the lowest of all legs.
+json clearance(const WalkingTrace& tr, const Window& w) {
+  if (tr.clearance.empty()) return {{"reason", "no ground under the robot (air walking) or not computed"}};
+  if (!w.reason.empty()) return {{"reason", w.reason}};
+  static constexpr std::array<const char*, 3> kPoints{"coxa_I_end", "cf", "ft"};
+  json legs = json::object();
+  std::array<Stats, 3> all_swing, all_stance;
+  for (std::size_t l = 0; l < tr.leg_names.size() && l < tr.clearance.size(); ++l) {
+    const auto& h = tr.clearance[l];
+    if (h.size() != tr.t.size() || l >= tr.stance.size() || tr.stance[l].size() != tr.t.size()) {
+      legs[tr.leg_names[l]] = {{"reason", length_reason("clearance", h.size(), tr.t.size())}};
+      continue;
+    }
+    std::array<Stats, 3> swing, stance;
+    for (std::size_t k = w.first; k <= w.last && k < h.size(); ++k)
+      for (std::size_t p = 0; p < 3; ++p) {
+        (tr.stance[l][k] ? stance : swing)[p].add(h[k][p]);
+        (tr.stance[l][k] ? all_stance : all_swing)[p].add(h[k][p]);
+      }
+    json e;
+    for (std::size_t p = 0; p < 3; ++p)
+      e[kPoints[p]] = {{"swing_min_in", num(swing[p].lo / kIn)}, {"stance_min_in", num(stance[p].lo / kIn)}};
+    legs[tr.leg_names[l]] = e;
+  }
+  json lowest;
+  for (std::size_t p = 0; p < 3; ++p)
+    lowest[kPoints[p]] = {{"swing_min_in", num(all_swing[p].lo / kIn)}, {"stance_min_in", num(all_stance[p].lo / kIn)}};
+  return {{"legs", legs}, {"all_legs", lowest}};
+}
+
 json ratio(const char* key, double num_v, double den, const char* why) {
   json e = {{key, den > 0 ? num(num_v / den) : json(nullptr)}};
   if (!(den > 0)) e["reason"] = why;
@@ -326,6 +358,7 @@ json walking_metrics(const WalkingTrace& tr) {
   m["body_motion"] = body_motion(tr, w);
   m["stability"] = stability(tr);
   m["contacts"] = contacts(tr);
+  m["clearance"] = clearance(tr, w);
   json air = ratio("std_litres_per_s", tr.air_used_std_litres, tr.sim_seconds, "sim_seconds is not set");
   air["used_std_litres"] = num(tr.air_used_std_litres);
   m["air"] = air;

@@ -115,6 +115,11 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
       if (std::isnan(r.value)) r.why = text_of(at_path(f, {"reason"}));
       out.push_back(r);
     }
+  // Seed 9.6: the CF joint drags in forward swing; the lowest of all legs per point and phase.
+  if (const json* c = at_path(m, {"clearance", "all_legs"}))
+    for (const auto& [point, label] : {std::pair{"coxa_I_end", "coxa I end"}, std::pair{"cf", "CF joint"}, std::pair{"ft", "FT joint"}})
+      for (const auto& [phase, leaf] : {std::pair{"swing", "swing_min_in"}, std::pair{"stance", "stance_min_in"}})
+        out.push_back({fmt::format("min {} clearance in {}", label, phase), value_of(*c, {point, leaf}), "in", ""});
   if (m.contains("contacts") && m["contacts"].contains("counts"))
     for (const auto& [part, n] : m["contacts"]["counts"].items()) out.push_back({"ground contacts of " + part, n.get<double>(), "", ""});
   // Standard litres: L at standard conditions (ANR, 20 degC and 100 kPa), said in the name.

@@ -4,6 +4,7 @@
 // motion, segment contacts and the air drawn. Built from a run's recorded signals
 // (walking_trace_from_signals); walking_metrics.h reads it.
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct WalkingTrace {
   std::vector<Eigen::Vector3d> body_pos;  // [sample] world position of the body frame's origin (level with the BC joints), m (x forward, z up from the ground)
   std::vector<Eigen::Vector3d> body_rpy;  // [sample] roll, pitch, yaw, rad
   std::vector<ContactEvent> contacts;
+  // [leg][sample][point] height above the ground of coxa I's end, the CF and the FT joint [m]
+  // (analysis/clearance.h); empty: not computed (no ground under the robot).
+  std::vector<std::vector<std::array<double, 3>>> clearance;
   double standing_height = 0;      // body origin's height above the ground when the feet just touch [m]
   double body_height = 0;          // the body's own vertical thickness [m] (the seed's "body height" for bounce %)
   double air_used_std_litres = 0;  // standard litres drawn from the supply

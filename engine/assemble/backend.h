@@ -50,6 +50,7 @@ class PlantRig {
   virtual bool body_in_world() const = 0;     // the body pose is simulated; else it stays at the origin
   virtual bool feet_meet_ground() const = 0;  // foot contact belongs in the footfall analysis
   virtual double standing_height() const { return 0; }  // body origin above the ground when the feet just touch [m]
+  virtual double ground_z(double /*x*/, double /*y*/) const { return 0; }  // world height of the ground under (x, y) [m]
   virtual double air_used_std_litres() const { return 0; }
   virtual std::vector<seam::ContactEvent> contact_events() const { return {}; }
 

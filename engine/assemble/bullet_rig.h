@@ -45,6 +45,7 @@ class BulletRig final : public PlantRig {
   bool body_in_world() const override { return true; }
   bool feet_meet_ground() const override { return mode != dsl::WalkingMode::Air; }
   double standing_height() const override { return ground_height; }
+  double ground_z(double x, double y) const override { return terrain.height(x, y); }
   double air_used_std_litres() const override;
   std::vector<seam::ContactEvent> contact_events() const override { return bullet->contact_events(); }
   void add_metrics(nlohmann::json& metrics) const override;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/standing_balance.h"
+#include "analysis/clearance.h"
 #include "analysis/walking_metrics.h"
 #include "analysis/walking_report.h"
 #include "assemble/controller_run.h"
@@ -83,6 +84,8 @@ bool run_walking(TaskContext& ctx) {
   tr.settle = s.walking.settle.si;
   tr.air_used_std_litres = rig.air_used_std_litres();
   tr.contacts = rig.contact_events();
+  if (rig.feet_meet_ground() && rig.body_in_world())
+    tr.clearance = analysis::clearance_heights(model, tr, [&rig](double x, double y) { return rig.ground_z(x, y); });
 
   nlohmann::json metrics = analysis::walking_metrics(tr);
   metrics["run"] = {{"status", std::string(seam::to_string(result.status))}, {"summary", result.summary()},

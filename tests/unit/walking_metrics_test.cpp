@@ -12,7 +12,10 @@
 #include <numbers>
 
 #include "common/errors.h"
+#include "analysis/clearance.h"
 #include "analysis/walking_metrics.h"
+#include "kinematics/forward.h"
+#include <Eigen/Geometry>
 #include "analysis/walking_report.h"
 #include "tasks/walking_figures.h"
 #include "test_support.h"
@@ -249,6 +252,65 @@ TEST(WalkingMetrics, ContactsAreCountedPerPart) {
   EXPECT_EQ(m["contacts"]["events"][2]["leg"], "LM");
   EXPECT_EQ(m["contacts"]["events"][3]["leg"], "body");
   EXPECT_EQ(m["contacts"]["events"][1]["start"], false);
+}
+
+TEST(WalkingMetrics, ClearanceIsTheLowestHeightPerLegInSwingAndInStance) {
+  auto tr = synthetic(2.4);
+  EXPECT_TRUE(walking_metrics(tr)["clearance"].contains("reason"));  // none computed: said so
+  // Heights known per sample: the CF joint dips to 1 cm in RF's swing at t = 1.0 s (inside the
+  // window) and to 0.5 cm at t = 0.2 s (before settle: not counted); 3 cm elsewhere.
+  tr.clearance.assign(6, std::vector<std::array<double, 3>>(tr.t.size(), {0.05, 0.03, 0.02}));
+  auto sample = [&](double t) { return static_cast<std::size_t>(std::lround(t * 100)); };
+  ASSERT_EQ(tr.stance[0][sample(0.9)], 0);  // RF in swing at 0.9 s
+  tr.clearance[0][sample(0.9)][1] = 0.01;
+  tr.clearance[0][sample(0.2)][1] = 0.005;
+  ASSERT_EQ(tr.stance[3][sample(1.3)], 1);  // LF in stance at 1.3 s
+  tr.clearance[3][sample(1.3)][2] = 0.004;
+  const auto c = walking_metrics(tr)["clearance"];
+  EXPECT_NEAR(c["legs"]["RF"]["cf"]["swing_min_in"].get<double>(), 0.01 / kIn, 1e-9);
+  EXPECT_NEAR(c["legs"]["RF"]["cf"]["stance_min_in"].get<double>(), 0.03 / kIn, 1e-9);
+  EXPECT_NEAR(c["legs"]["LF"]["ft"]["stance_min_in"].get<double>(), 0.004 / kIn, 1e-9);
+  EXPECT_NEAR(c["legs"]["LF"]["ft"]["swing_min_in"].get<double>(), 0.02 / kIn, 1e-9);
+  EXPECT_NEAR(c["all_legs"]["cf"]["swing_min_in"].get<double>(), 0.01 / kIn, 1e-9);
+  EXPECT_NEAR(c["all_legs"]["coxa_I_end"]["stance_min_in"].get<double>(), 0.05 / kIn, 1e-9);
+  // The report rows carry the lowest of all legs.
+  bool found = false;
+  auto m = walking_metrics(tr);
+  m["run"] = {{"mode", "ground"}, {"gait", "tripod"}};
+  for (const auto& r : walking_report_metrics(m))
+    if (r.name == "min CF joint clearance in swing") {
+      EXPECT_NEAR(r.value, 0.01 / kIn, 1e-9);
+      found = true;
+    }
+  EXPECT_TRUE(found);
+}
+
+TEST(WalkingMetrics, ClearanceHeightsAreForwardKinematicsAboveTheGround) {
+  const auto model = test::robot5();
+  auto tr = synthetic(0.1);
+  // Body level at 0.3 m, then pitched nose-down by 0.2 rad; ground 2 cm up under x > 0.
+  tr.body_rpy[0] = Eigen::Vector3d::Zero();
+  tr.body_pos[0] = Eigen::Vector3d(0, 0, 0.3);
+  tr.body_rpy[1] = Eigen::Vector3d(0, 0.2, 0);
+  tr.body_pos[1] = Eigen::Vector3d(0, 0, 0.3);
+  const auto ground = [](double x, double) { return x > 0 ? 0.02 : 0.0; };
+  const auto h = clearance_heights(model, tr, ground);
+  ASSERT_EQ(h.size(), 6u);
+  const auto& rf = model.leg("RF");
+  std::vector<double> q;
+  for (std::size_t j = 0; j < tr.joint_leg.size(); ++j)
+    if (tr.joint_leg[j] == 0) q.push_back(tr.q[j][0]);
+  const auto pose = kinematics::forward_kinematics(rf, q);
+  EXPECT_NEAR(h[0][0][1], 0.3 + pose.body_frame[2].z() - (pose.body_frame[2].x() > 0 ? 0.02 : 0.0), 1e-12);  // CF
+  EXPECT_NEAR(h[0][0][2], 0.3 + pose.body_frame[3].z() - (pose.body_frame[3].x() > 0 ? 0.02 : 0.0), 1e-12);  // FT
+  // Pitched: a front point at x > 0 in the body frame sinks by about x sin(0.2) (the joint angles changed a little too).
+  std::vector<double> q1;
+  for (std::size_t j = 0; j < tr.joint_leg.size(); ++j)
+    if (tr.joint_leg[j] == 0) q1.push_back(tr.q[j][1]);
+  const Eigen::Vector3d cf1 = kinematics::forward_kinematics(rf, q1).body_frame[2];
+  const Eigen::Vector3d w = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) * cf1;
+  EXPECT_NEAR(h[0][1][1], 0.3 + w.z() - (w.x() > 0 ? 0.02 : 0.0), 1e-12);
+  EXPECT_LT(w.z(), cf1.z());  // positive pitch about y lowers the front
 }
 
 nlohmann::json metrics_of(const WalkingTrace& tr, const char* mode, const char* gait) {
