@@ -120,6 +120,8 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
     for (const auto& [point, label] : {std::pair{"coxa_I_end", "coxa I end"}, std::pair{"cf", "CF joint"}, std::pair{"ft", "FT joint"}})
       for (const auto& [phase, leaf] : {std::pair{"swing", "swing_min_in"}, std::pair{"stance", "stance_min_in"}})
         out.push_back({fmt::format("min {} clearance in {}", label, phase), value_of(*c, {point, leaf}), "in", ""});
+  if (const json* legs = at_path(m, {"clearance", "legs"}))
+    for (const auto& [leg, e] : legs->items()) out.push_back({leg + " min CF joint clearance in swing", value_of(e, {"cf", "swing_min_in"}), "in", ""});
   if (m.contains("contacts") && m["contacts"].contains("counts"))
     for (const auto& [part, n] : m["contacts"]["counts"].items()) out.push_back({"ground contacts of " + part, n.get<double>(), "", ""});
   // Standard litres: L at standard conditions (ANR, 20 degC and 100 kPa), said in the name.

@@ -25,6 +25,8 @@ struct StudyArgs {
   bool quiet = false;
   bool mpi = false;
   double progress_every = 5;
+  std::vector<std::string> set;     // --set for every variant
+  std::vector<int> variants;        // --variants: keep these
   std::vector<std::string> shards;  // merge
 };
 
@@ -39,6 +41,8 @@ study::StudyOptions options(const StudyArgs& a) {
   o.quiet = a.quiet;
   o.progress_every = a.progress_every;
   o.stop = &g_study_stop;
+  for (const auto& kv : a.set) o.tweaks.set.push_back(dsl::parse_override(kv));
+  o.tweaks.only = a.variants;
   return o;
 }
 
@@ -67,6 +71,8 @@ void add_study_command(CLI::App& app) {
   r->add_option("--shard", args->shard, "I/N: run every N-th variant from the I-th (a Slurm array task: $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)");
   r->add_flag("--yes", args->yes, "run even when the study has more variants than study.max_variants");
   r->add_flag("--mpi", args->mpi, "under mpirun: ranks take variants as they free up, rank 0 writes the summary");
+  r->add_option("--set", args->set, "KEY=VALUE for every variant, after the study's own set (e.g. a shorter walking.duration)");
+  r->add_option("--variants", args->variants, "run only the variants of these indices (study.json's order), renumbered from 0")->delimiter(',');
   r->add_flag("--quiet", args->quiet, "no progress lines");
   r->add_option("--progress-every", args->progress_every, "seconds between progress lines")->capture_default_str()->check(CLI::Range(0.0, 86400.0));
   r->callback([args] {

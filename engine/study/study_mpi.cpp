@@ -128,7 +128,7 @@ int run_study_mpi(const std::filesystem::path& file, const StudyOptions& options
   int ok = 1;
   if (rank == 0) {
     try {
-      plan = checked_study(file, o.yes);
+      plan = checked_study(file, o.yes, o.tweaks);
       prepared = prepare_study_folder(plan, o);
       dir = prepared.layout.dir.string();
       if (!o.quiet) fmt::print("study {} (MPI, {} ranks): {} ({} of {} variants to run)\n", plan.name, ranks, dir, prepared.to_run.size(), plan.variants.size());
@@ -139,7 +139,7 @@ int run_study_mpi(const std::filesystem::path& file, const StudyOptions& options
   }
   MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (!ok) return 2;  // rank 0 said why
-  if (rank != 0) plan = load_study(file);
+  if (rank != 0) plan = load_study(file, o.tweaks);
   int len = static_cast<int>(dir.size());
   MPI_Bcast(&len, 1, MPI_INT, 0, MPI_COMM_WORLD);
   dir.resize(static_cast<std::size_t>(len));

@@ -189,7 +189,7 @@ bool is_study_file(const fs::path& file) {
   }
 }
 
-StudyPlan load_study(const fs::path& file) {
+StudyPlan load_study(const fs::path& file, const StudyTweaks& tweaks) {
   const Node root = dsl::parse_yaml_file(file);
   if (!root.is_map()) bad(root.loc, "", "a study file is a map with schema_version, task: study and study: {...}");
   only_keys(root, "", {"schema_version", "name", "description", "task", "seed", "study"});
@@ -226,6 +226,11 @@ StudyPlan load_study(const fs::path& file) {
       plan.seed_swept = plan.seed_swept || s.key == "seed";
       plan.common.push_back(std::move(s));
     }
+  }
+  for (const auto& o : tweaks.set) {
+    Setting s{o.path, o.value, o.origin.line > 0 ? o.origin : SourceLoc{"--set", 0, 0}};
+    plan.seed_swept = plan.seed_swept || s.key == "seed";
+    plan.common.push_back(std::move(s));
   }
   if (const Node* m = st.find("metrics")) {
     if (!m->is_seq()) bad(m->loc, "study.metrics", "metrics is a list of metric names as in a run's metrics.json");
@@ -281,6 +286,15 @@ StudyPlan load_study(const fs::path& file) {
         }
       combos = std::move(next);
     }
+  }
+  if (!tweaks.only.empty()) {
+    std::vector<std::vector<Setting>> kept;
+    for (int i : tweaks.only) {
+      if (i < 0 || i >= static_cast<int>(combos.size()))
+        throw InputError(SourceLoc{"--variants", 0, 0}, "", fmt::format("the study has no variant {} (it has 0..{})", i, combos.size() - 1));
+      kept.push_back(combos[static_cast<std::size_t>(i)]);
+    }
+    combos = std::move(kept);
   }
   Fnv1a64 fp;
   fp.add(plan.base.string());

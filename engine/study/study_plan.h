@@ -71,9 +71,18 @@ std::optional<NumberAndUnit> split_number_unit(const std::string& text);
 // Whether a YAML file is a study (its top-level `task` is `study`). Never throws.
 bool is_study_file(const std::filesystem::path& file);
 
+// What `study run` adds to a study from its command line: `--set` overrides applied to every
+// variant after study.set (a shorter duration for a quick look), and `--variants` keeping only
+// the variants of these indices (renumbered from 0). Both are part of the plan's fingerprint.
+struct StudyTweaks {
+  std::vector<dsl::Override> set;
+  std::vector<int> only;
+  bool empty() const { return set.empty() && only.empty(); }
+};
+
 // Reads and expands a study file. InputError with file:line:col for a malformed study (unknown
 // key, empty range, ragged zip, a value without a number where a range needs one).
-StudyPlan load_study(const std::filesystem::path& file);
+StudyPlan load_study(const std::filesystem::path& file, const StudyTweaks& tweaks = {});
 
 // The overrides a variant's run is given: study.set, the variant's settings, its seed.
 std::vector<dsl::Override> overrides_of(const StudyPlan& plan, const Variant& v);

@@ -34,6 +34,9 @@ nlohmann::ordered_json plan_json(const StudyPlan& plan, const StudyOptions& o) {
   j["shard"] = fmt::format("{}/{}", o.shard, o.shards);
   j["swept_keys"] = plan.swept_keys;
   j["metrics"] = plan.metrics;
+  // What `study run` added on its command line, so that `study merge` rebuilds the same plan.
+  j["command_line"] = {{"set", nlohmann::ordered_json::array()}, {"variants", o.tweaks.only}};
+  for (const auto& s : o.tweaks.set) j["command_line"]["set"].push_back(s.path + "=" + s.value);
   j["variants"] = nlohmann::ordered_json::array();
   for (const auto& v : plan.variants) {
     nlohmann::ordered_json settings = nlohmann::ordered_json::object();
@@ -77,8 +80,8 @@ void parse_shard(const std::string& text, int& shard, int& shards) {
     throw InputError(SourceLoc{"--shard", 0, 0}, "", fmt::format("shard {} of {} does not exist", shard, shards), "0 <= I < N");
 }
 
-StudyPlan checked_study(const fs::path& file, bool allow_many) {
-  StudyPlan plan = load_study(file);
+StudyPlan checked_study(const fs::path& file, bool allow_many, const StudyTweaks& tweaks) {
+  StudyPlan plan = load_study(file, tweaks);
   if (static_cast<int>(plan.variants.size()) > plan.max_variants && !allow_many)
     throw InputError(plan.limit_loc.line > 0 ? plan.limit_loc : SourceLoc{file.string(), 0, 0}, "study.max_variants",
                      fmt::format("the study has {} variants, more than max_variants ({})", plan.variants.size(), plan.max_variants),
@@ -180,7 +183,7 @@ int finish_study(const StudyPlan& plan, PreparedStudy& p, bool interrupted) {
 }
 
 int run_study(const fs::path& file, const StudyOptions& o) {
-  const StudyPlan plan = checked_study(file, o.yes);
+  const StudyPlan plan = checked_study(file, o.yes, o.tweaks);
   PreparedStudy p = prepare_study_folder(plan, o);
   if (!o.quiet)
     fmt::print("study {}: {} ({} of {} variants to run{})\n", plan.name, p.layout.dir.string(), p.to_run.size(), plan.variants.size(),
@@ -195,14 +198,21 @@ int run_study(const fs::path& file, const StudyOptions& o) {
 int merge_study(const fs::path& out, const std::vector<fs::path>& shards) {
   if (shards.empty()) throw InputError(SourceLoc{"study merge", 0, 0}, "", "no shard folders given");
   const auto first = read_json(shards.front() / "study.json");
-  const StudyPlan plan = load_study(first.at("study_file").get<std::string>());
+  StudyTweaks tweaks;
+  if (first.contains("command_line")) {
+    for (const auto& s : first["command_line"].value("set", nlohmann::json::array())) tweaks.set.push_back(dsl::parse_override(s.get<std::string>()));
+    tweaks.only = first["command_line"].value("variants", std::vector<int>{});
+  }
+  const StudyPlan plan = load_study(first.at("study_file").get<std::string>(), tweaks);
   if (plan.fingerprint != first.value("fingerprint", ""))
     throw InputError(fmt::format("the study file '{}' changed since the shards ran (fingerprint {} now, {} in the shards)",
                                  first.value("study_file", ""), plan.fingerprint, first.value("fingerprint", "")));
   PreparedStudy p;
   p.folder = std::make_unique<record::RunFolder>(record::RunFolder::create_exact(out));
   p.layout.dir = p.folder->dir();
-  auto plan_j = plan_json(plan, {});
+  StudyOptions as_run;
+  as_run.tweaks = tweaks;
+  auto plan_j = plan_json(plan, as_run);
   plan_j["shard"] = "merged";
   for (auto& v : plan_j["variants"]) v.erase("in_this_folder");
   write_file_atomic(p.layout.dir / "study.json", plan_j.dump(2) + "\n");

@@ -27,13 +27,14 @@ struct StudyOptions {
   bool quiet = false;                         // no progress lines
   double progress_every = 5;                  // [s] between progress lines while variants run
   const std::atomic<bool>* stop = nullptr;    // set by SIGINT/SIGTERM: stop the running variants
+  StudyTweaks tweaks;                         // --set and --variants of `study run`
 };
 
 // Parses "I/N" (0 <= I < N). InputError naming --shard otherwise.
 void parse_shard(const std::string& text, int& shard, int& shards);
 
 // Loads the study and checks every variant (InputError, exit 2, before any folder exists).
-StudyPlan checked_study(const std::filesystem::path& file, bool allow_many);
+StudyPlan checked_study(const std::filesystem::path& file, bool allow_many, const StudyTweaks& tweaks = {});
 
 // The folder a study run writes: created (or, resuming, reopened after checking it holds the same
 // study) with study.json written. Returns the variants this run must run.

@@ -41,6 +41,38 @@ TEST(StudyPlan, AGridRunsEveryCombinationWithTheLastAxisFastest) {
   EXPECT_EQ(plan.swept_keys, (std::vector<std::string>{"joint_control.gains.kp", "joint_control.gains.kd"}));
 }
 
+TEST(StudyPlan, CommandLineSetAndVariantsNarrowAStudyAndChangeItsFingerprint) {
+  const auto file = write_study("tweaks", "  set: {walking.duration: 4 s}\n  vary:\n"
+                                          "    - {key: joint_control.gains.kp, values: [4 rad^-1, 6 rad^-1, 8 rad^-1]}\n");
+  const auto full = study::load_study(file);
+  study::StudyTweaks t;
+  t.set.push_back(dsl::parse_override("walking.duration=1s"));
+  t.only = {2, 0};
+  const auto narrow = study::load_study(file, t);
+  ASSERT_EQ(narrow.variants.size(), 2u);
+  EXPECT_EQ(narrow.variants[0].index, 0);  // renumbered in the order given
+  EXPECT_EQ(narrow.variants[0].id, full.variants[2].id);  // the same values, the same id
+  EXPECT_EQ(narrow.variants[1].id, full.variants[0].id);
+  ASSERT_EQ(narrow.common.size(), 2u);  // after the study's own set: the command line wins
+  EXPECT_EQ(narrow.common.back().key, "walking.duration");
+  EXPECT_EQ(narrow.common.back().value, "1s");
+  const auto o = study::overrides_of(narrow, narrow.variants[0]);
+  EXPECT_EQ(o[1].path, "walking.duration");
+  EXPECT_EQ(o[1].value, "1s");
+  EXPECT_NE(narrow.fingerprint, full.fingerprint);
+  study::StudyTweaks only_set;
+  only_set.set = t.set;
+  EXPECT_NE(study::load_study(file, only_set).fingerprint, full.fingerprint);
+  study::StudyTweaks out_of_range;
+  out_of_range.only = {3};
+  try {
+    study::load_study(file, out_of_range);
+    ADD_FAILURE() << "variant 3 of a 3-variant study was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no variant 3"), std::string::npos) << e.what();
+  }
+}
+
 TEST(StudyPlan, ZipPairsTheAxesAndKeysSetTogetherMoveTogether) {
   const auto plan = study::load_study(write_study("zip", "  combine: zip\n  vary:\n"
                                                          "    - {keys: [robot.legs.front.coxa_inclination, walking.duration], values: [[0 deg, 1 s], [20 deg, 2 s]]}\n"
