@@ -264,8 +264,8 @@ TEST(WalkingMetrics, ClearanceIsTheLowestHeightPerLegInSwingAndInStance) {
   ASSERT_EQ(tr.stance[0][sample(0.9)], 0);  // RF in swing at 0.9 s
   tr.clearance[0][sample(0.9)][1] = 0.01;
   tr.clearance[0][sample(0.2)][1] = 0.005;
-  ASSERT_EQ(tr.stance[3][sample(1.3)], 1);  // LF in stance at 1.3 s
-  tr.clearance[3][sample(1.3)][2] = 0.004;
+  ASSERT_EQ(tr.stance[3][sample(1.0)], 1);  // LF in stance at 1.0 s
+  tr.clearance[3][sample(1.0)][2] = 0.004;
   const auto c = walking_metrics(tr)["clearance"];
   EXPECT_NEAR(c["legs"]["RF"]["cf"]["swing_min_in"].get<double>(), 0.01 / kIn, 1e-9);
   EXPECT_NEAR(c["legs"]["RF"]["cf"]["stance_min_in"].get<double>(), 0.03 / kIn, 1e-9);
