@@ -50,7 +50,7 @@ void add_vector(Fnv1a64& h, const Eigen::Vector3d& v) {
 std::string cache_key(const model::LegModel& leg, const LegTrainingSettings& s) {
   Fnv1a64 h;
   h.add(static_cast<double>(kCacheRevision));
-  h.add(leg_fingerprint(leg));
+  h.add(model::leg_fingerprint(leg));
   add_vector(h, s.box.min);
   add_vector(h, s.box.max);
   h.add(s.box.spacing);
@@ -94,7 +94,7 @@ CachedNetwork cached_network(const std::filesystem::path& folder, const model::L
   if (on_training) on_training(c.key);
   const LegTraining t = train_leg(leg, s);
   c.weights = weights_of(leg, rom_set, s, t);
-  c.weights.leg_fingerprint = leg_fingerprint(leg);
+  c.weights.leg_fingerprint = model::leg_fingerprint(leg);
   c.weights.rom_set.reset();  // the key holds the ROM's values; a set of another name with the same values shares it
   c.weights.training["cache_key"] = c.key;
   c.weights.training["rom_set"] = rom_set;

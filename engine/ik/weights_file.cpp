@@ -7,7 +7,6 @@
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
-#include "common/hash.h"
 
 namespace blaberus::ik {
 namespace {
@@ -244,26 +243,6 @@ bool same_joints(const NetworkWeights& w, const model::LegModel& leg) {
   return a == b && std::adjacent_find(a.begin(), a.end()) == a.end();
 }
 
-std::string leg_fingerprint(const model::LegModel& leg) {
-  Fnv1a64 h;
-  h.add(model::kAngleConventionId);
-  h.add(leg.type);
-  for (const auto* v : {&leg.l1, &leg.l2, &leg.l3, &leg.l4})
-    for (int i = 0; i < 3; ++i) h.add((*v)(i));
-  for (const auto* rs : {&leg.c01, &leg.c12})
-    for (const auto& r : *rs) {
-      h.add(std::string(1, "xyz"[static_cast<int>(r.axis)]));
-      h.add(static_cast<double>(r.joint));
-      h.add(r.angle);
-    }
-  for (std::size_t j = 0; j < leg.joints.size(); ++j) {
-    h.add(leg.joints[j]);
-    h.add(leg.rom[j].min);
-    h.add(leg.rom[j].max);
-  }
-  return h.hex();
-}
-
 const model::LegModel& right_leg_of_type(const model::Model& m, const std::string& type) {
   for (const auto& l : m.legs)
     if (l.side == model::Side::Right && l.type == type) return l;
@@ -289,7 +268,7 @@ void check_fits(const NetworkWeights& w, const model::LegModel& leg, const model
   if (w.rom_set && *w.rom_set != m.rom_set)
     fail("/rom_set", "network was trained for ROM set '" + *w.rom_set + "', the model uses '" + m.rom_set + "'; retrain or choose that ROM set");
   if (w.leg_fingerprint) {
-    const std::string here = leg_fingerprint(right_leg_of_type(m, leg.type));
+    const std::string here = model::leg_fingerprint(right_leg_of_type(m, leg.type));
     if (*w.leg_fingerprint != here)
       fail("/leg_fingerprint", "network was trained for a " + leg.type + " leg " + *w.leg_fingerprint + ", this robot's is " + here +
                                    " (its geometry or ROM changed); retrain with `blaberus ik train` or set ik.cache.train: true");

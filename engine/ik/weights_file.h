@@ -22,8 +22,9 @@ struct NetworkWeights {
   std::vector<std::string> joints;         // output order (the seed's middle network: alpha, beta, cf, ft)
   std::optional<std::string> rom_set;      // the ROM set it was trained for (null: not tied to one)
   std::optional<std::string> fingerprint;  // the model it was trained for (null: not tied to one)
-  // The leg type's own geometry and ROM it was trained for (leg_fingerprint below). When given
-  // it decides the fit instead of the whole model's fingerprint, so a variant that changes one
+  // The leg type's own geometry and ROM it was trained for When given
+  // (model::leg_fingerprint of the type's right-side leg) it decides the fit instead of the whole
+  // model's fingerprint, so a variant that changes one
   // leg type keeps the networks of the others.
   std::optional<std::string> leg_fingerprint;
   double input_scale_to_m = 1.0;           // input unit: m, mm or in
@@ -42,9 +43,6 @@ NetworkWeights load_weights(const std::filesystem::path& file);
 nlohmann::json weights_to_json(const NetworkWeights& w);
 void save_weights(const NetworkWeights& w, const std::filesystem::path& file);  // atomic
 
-// The right-side leg's chain (link vectors, fixed and joint rotations), joint names and ROM: what
-// a network for its type depends on besides the training settings.
-std::string leg_fingerprint(const model::LegModel& right_leg);
 // The model's right-side leg of a type (InputError if it has none).
 const model::LegModel& right_leg_of_type(const model::Model& m, const std::string& type);
 

@@ -185,30 +185,44 @@ struct Compiler {
   }
 };
 
+// The leg's own chain: link vectors, fixed and joint rotations, joint names and ROM.
+void hash_chain(Fnv1a64& h, const LegModel& l) {
+  for (const auto* v : {&l.l1, &l.l2, &l.l3, &l.l4})
+    for (int i = 0; i < 3; ++i) h.add((*v)(i));
+  for (const auto* rs : {&l.c01, &l.c12})
+    for (const auto& r : *rs) {
+      h.add(std::string(1, "xyz"[static_cast<int>(r.axis)]));
+      h.add(static_cast<double>(r.joint));
+      h.add(r.angle);
+    }
+  for (std::size_t j = 0; j < l.joints.size(); ++j) {
+    h.add(l.joints[j]);
+    h.add(l.rom[j].min);
+    h.add(l.rom[j].max);
+  }
+}
+
 std::string fingerprint(const Model& m) {
   Fnv1a64 h;
   h.add(kAngleConventionId);
   h.add(m.rom_set);
   for (const auto& l : m.legs) {
     h.add(l.name);
-    for (const auto* v : {&l.attachment, &l.l1, &l.l2, &l.l3, &l.l4})
-      for (int i = 0; i < 3; ++i) h.add((*v)(i));
-    for (const auto* rs : {&l.c01, &l.c12})
-      for (const auto& r : *rs) {
-        h.add(std::string(1, "xyz"[static_cast<int>(r.axis)]));
-        h.add(static_cast<double>(r.joint));
-        h.add(r.angle);
-      }
-    for (std::size_t j = 0; j < l.joints.size(); ++j) {
-      h.add(l.joints[j]);
-      h.add(l.rom[j].min);
-      h.add(l.rom[j].max);
-    }
+    for (int i = 0; i < 3; ++i) h.add(l.attachment(i));
+    hash_chain(h, l);
   }
   return h.hex();
 }
 
 }  // namespace
+
+std::string leg_fingerprint(const LegModel& leg) {
+  Fnv1a64 h;
+  h.add(kAngleConventionId);
+  h.add(leg.type);
+  hash_chain(h, leg);
+  return h.hex();
+}
 
 Model compile_model(const dsl::RobotConfig& cfg, const std::string& rom_set, const dsl::SourceMap* sources,
                     const std::string& rom_key) {

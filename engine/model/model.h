@@ -86,6 +86,10 @@ struct Model {
 inline constexpr std::array<const char*, 6> kLegOrder{"RF", "RM", "RR", "LF", "LM", "LR"};
 inline constexpr const char* kAngleConventionId = "blaberus-robot5-ch8-v1";
 
+// A leg type's chain (link vectors, fixed and joint rotations), joint names and ROM, without its
+// place on the body: what an IK network for the type depends on (ik/weights_file.h).
+std::string leg_fingerprint(const LegModel& leg);
+
 // Compiles a robot description with the given ROM set ("" = its default). Geometry
 // inconsistencies (vectors that disagree with the seed's tables, a ROM set missing a joint,
 // min > max) are InputError naming the key; `sources` (key path -> file:line) makes them point

@@ -58,7 +58,7 @@ bool run_ik_train(TaskContext& ctx) {
 
   ik::NetworkWeights w = ik::weights_of(leg, ctx.model.rom_set, s, trained_leg);
   w.fingerprint = ctx.model.fingerprint;
-  w.leg_fingerprint = ik::leg_fingerprint(ik::right_leg_of_type(ctx.model, leg.type));
+  w.leg_fingerprint = model::leg_fingerprint(ik::right_leg_of_type(ctx.model, leg.type));
   w.source = fmt::format("trained by blaberus {} ({}) from scenario {}", kEngineVersion, kGitHash, ctx.loaded.file.filename().string());
   const double deg = 180.0 / M_PI;
   std::vector<double> val_max;
