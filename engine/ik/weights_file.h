@@ -22,10 +22,9 @@ struct NetworkWeights {
   std::vector<std::string> joints;         // output order (the seed's middle network: alpha, beta, cf, ft)
   std::optional<std::string> rom_set;      // the ROM set it was trained for (null: not tied to one)
   std::optional<std::string> fingerprint;  // the model it was trained for (null: not tied to one)
-  // The leg type's own geometry and ROM it was trained for When given
-  // (model::leg_fingerprint of the type's right-side leg) it decides the fit instead of the whole
-  // model's fingerprint, so a variant that changes one
-  // leg type keeps the networks of the others.
+  // The leg type's own geometry and ROM it was trained for (model::leg_fingerprint of the type's
+  // right-side leg). When given it decides the fit instead of the whole model's fingerprint, so a
+  // variant that changes one leg type keeps the networks of the others.
   std::optional<std::string> leg_fingerprint;
   double input_scale_to_m = 1.0;           // input unit: m, mm or in
   std::string input_unit = "m";
