@@ -18,6 +18,7 @@ struct FkArgs {
   std::string leg = "RF";
   std::string angles;
   std::string convention = "engine";
+  std::string angles_out;  // also print the angles in this convention
   std::vector<std::string> sets;
   bool json = false;
 };
@@ -58,16 +59,22 @@ void run_fk(const FkArgs& a) {
   const auto robot = load_robot_args(a.robot, a.sets);
   const auto& m = robot.model;
   const auto& leg = m.leg(a.leg);
-  dsl::Node conv;
-  conv.kind = dsl::Node::Kind::Scalar;
-  conv.scalar = a.convention;
-  conv.loc = {"--convention", 0, 0};
-  dsl::ParseContext ctx;
-  model::AngleConvention c{};
-  dsl::read_value(conv, c, "convention", ctx, {});
-  if (!ctx.diags.empty()) throw InputError(std::move(ctx.diags));
+  auto read_convention = [](const std::string& text, const char* option) {
+    dsl::Node conv;
+    conv.kind = dsl::Node::Kind::Scalar;
+    conv.scalar = text;
+    conv.loc = {option, 0, 0};
+    dsl::ParseContext ctx;
+    model::AngleConvention c{};
+    dsl::read_value(conv, c, "convention", ctx, {});
+    if (!ctx.diags.empty()) throw InputError(std::move(ctx.diags));
+    return c;
+  };
+  const auto c = read_convention(a.convention, "--convention");
+  const auto out_c = read_convention(a.angles_out.empty() ? a.convention : a.angles_out, "--angles-out");
   const auto q_in = parse_angles(leg, a.angles);
   const auto q = model::to_engine(leg, q_in, c);
+  const auto q_out = model::from_engine(leg, q, out_c);
   const auto pose = kinematics::forward_kinematics(leg, q);
   constexpr double kIn = 0.0254;
   if (a.json) {
@@ -79,7 +86,9 @@ void run_fk(const FkArgs& a) {
     for (std::size_t i = 0; i < q.size(); ++i) {
       j["angles_rad"][leg.joints[i]] = q_in[i];
       j["engine_angles_rad"][leg.joints[i]] = q[i];
+      if (!a.angles_out.empty()) j["angles_out_rad"][leg.joints[i]] = q_out[i];
     }
+    if (!a.angles_out.empty()) j["angles_out_convention"] = a.angles_out;
     for (int i = 0; i < kinematics::LegPose::kPoints; ++i) {
       const auto& p = pose.bc_frame[i];
       const auto& b = pose.body_frame[i];
@@ -91,6 +100,11 @@ void run_fk(const FkArgs& a) {
     return;
   }
   fmt::print("{} leg {} (model {}), angles in the {} convention\n", m.name, leg.name, m.fingerprint, a.convention);
+  if (!a.angles_out.empty()) {
+    std::string text;
+    for (std::size_t i = 0; i < q_out.size(); ++i) text += fmt::format("{}{}={:.4f}deg", i ? " " : "", leg.joints[i], q_out[i] * 180.0 / M_PI);
+    fmt::print("angles in the {} convention: {}\n", a.angles_out, text);
+  }
   const auto& f = pose.foot();
   fmt::print("foot (BC frame): x {:+.4f} in  y {:+.4f} in  z {:+.4f} in   ({:+.5f}, {:+.5f}, {:+.5f}) m\n",
              f.x() / kIn, f.y() / kIn, f.z() / kIn, f.x(), f.y(), f.z());
@@ -115,6 +129,7 @@ void add_fk_command(CLI::App& app) {
   c->add_option("--angles", args->angles, "every joint of the leg as name=angle with a unit")->required();
   c->add_option("--convention", args->convention, "convention of --angles: engine | appendix | yobotics | cockroach")
       ->capture_default_str();
+  c->add_option("--angles-out", args->angles_out, "also print the angles in this convention (e.g. cockroach: the seed's equation 46)");
   c->add_option("--set", args->sets, "override a robot key, e.g. robot.legs.front.coxa_inclination=0deg");
   c->add_flag("--json", args->json, "print JSON for scripts");
   c->callback([args] { run_fk(*args); });

@@ -82,10 +82,13 @@ struct WorkspaceTaskConfig {
 struct OutputConfig {
   std::vector<FigureFormat> figure_formats{FigureFormat::Png, FigureFormat::Svg};
   SignalFormat signals = SignalFormat::Csv;
+  std::vector<std::string> joint_angle_conventions;  // checked by the walking task (model/angle_convention.h)
   template <class A>
   void visit(A& a) {
     a.field("figure_formats", figure_formats, "figure files to write: png | svg | pdf");
     a.field("signals", signals, "signal log format: csv | hdf5");
+    a.field("joint_angle_conventions", joint_angle_conventions,
+            "walking runs also write joint_angles_<convention>.csv (every joint's angle and target in degrees) in each: engine | appendix | yobotics | cockroach");
   }
 };
 

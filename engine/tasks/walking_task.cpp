@@ -10,6 +10,7 @@
 #include "analysis/standing_balance.h"
 #include "analysis/clearance.h"
 #include "analysis/walking_metrics.h"
+#include "tasks/joint_angle_export.h"
 #include "analysis/walking_report.h"
 #include "assemble/controller_run.h"
 #include "assemble/controller_setup.h"
@@ -46,6 +47,8 @@ void validate_walking(const dsl::LoadedScenario& loaded, const model::Model& mod
   const double ratio = s.gait.control_rate.si / s.gait.log_rate.si;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1) bad("gait.log_rate", "the log rate does not divide the control rate", "e.g. control 1 kHz, log 100 Hz");
   if (s.walking.settle.si >= s.walking.duration.si) bad("walking.settle", "the metrics window is empty: settle is not before the end", "");
+  for (const auto& c : s.output.joint_angle_conventions)
+    if (!convention_named(c)) bad("output.joint_angle_conventions", "no angle convention '" + c + "'", "engine, appendix, yobotics or cockroach");
   std::vector<std::string> legs;
   for (const auto& l : model.legs) legs.push_back(l.name);
   assemble::check_ik_config(loaded, model, legs, diags);
@@ -107,6 +110,8 @@ bool run_walking(TaskContext& ctx) {
   ctx.run.write_metrics(report_metrics);
   write_file_atomic(ctx.run.file("walking_metrics.json"), metrics.dump(2) + "\n");
   rig.write_files(ctx.run);
+  for (const auto& c : s.output.joint_angle_conventions)
+    write_joint_angles_csv(ctx.run.file("joint_angles_" + c + ".csv"), model, tr, *convention_named(c));
 
   write_walking_figures(tr, ctx.run.figures_dir(), figure_formats(s.output), s.walking.figure_leg);
   std::vector<std::filesystem::path> figures{"figures/joint_angles_" + s.walking.figure_leg + ".png", "figures/foot_paths.png",
