@@ -100,6 +100,12 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
     out.push_back({"robot centre of mass above the BC joints", (*b)["robot_com_body_in"][2].get<double>(), "in", "3.6875 (3.5.1)"});
     for (const auto& t : (*b)["tripod_stability_margins"])
       out.push_back({"static stability margin, tripod " + t["legs"].get<std::string>(), t["margin_in"].get<double>(), "in", ""});
+    // Seed 10.4: the actuators' strength, standing.
+    if (const json* c = at_path(*b, {"actuator_capacity"})) {
+      out.push_back({"joints short of torque standing, at the start pose", value_of(*c, {"short_at_pose"}), "", ""});
+      out.push_back({"joints short of torque standing, at the weakest angle of their ROM", value_of(*c, {"short_at_weakest_angle"}), "", ""});
+      out.push_back({"standing torque / capacity, worst joint (" + text_of(at_path(*c, {"worst_joint"})) + ")", 100 * value_of(*c, {"worst_use"}), "%", ""});
+    }
   }
   if (per_joint && m.contains("joints"))
     for (const auto& [name, j] : m["joints"].items()) {

@@ -11,6 +11,7 @@
 #include "common/atomic_file.h"
 #include "common/errors.h"
 #include "record/signal_scheme.h"
+#include "pneumatics/torque_capacity.h"
 #include "sim/static_balance.h"
 
 namespace blaberus::assemble {
@@ -183,8 +184,35 @@ namespace {
 
 // The whole robot's centre of mass at the start pose (body level), both tripods' stability margins
 // and the inverse statics of the whole weight on all six feet, body frame, inches.
+// Seed 10.4, are the actuators strong enough: per joint, the torque standing on six feet needs at
+// the start pose against the most its pair gives at the supply pressure, there and at the
+// weakest angle of its ROM.
+nlohmann::json actuator_capacity(const pneumatics::PneumaticModel& pm, const std::vector<double>& q0, const std::vector<double>& needed) {
+  const auto cap = pneumatics::torque_capacity(pm, q0);
+  nlohmann::json joints = nlohmann::json::array();
+  int short_at_pose = 0, short_over_rom = 0;
+  std::string worst;
+  double worst_use = 0;
+  for (std::size_t j = 0; j < cap.size() && j < needed.size(); ++j) {
+    const auto& c = cap[j];
+    const double use = pneumatics::capacity_use(needed[j], c.toward_positive, c.toward_negative);
+    const double use_rom = pneumatics::capacity_use(needed[j], c.weakest_positive, c.weakest_negative);
+    short_at_pose += use > 1;
+    short_over_rom += use_rom > 1;
+    if (use > worst_use) worst_use = use, worst = pm.joints[j].name;
+    joints.push_back({{"joint", pm.joints[j].name}, {"needed_Nm", needed[j]},
+                      {"capacity_Nm", needed[j] >= 0 ? c.toward_positive : c.toward_negative},
+                      {"weakest_over_rom_Nm", needed[j] >= 0 ? c.weakest_positive : c.weakest_negative},
+                      {"use", std::isfinite(use) ? nlohmann::json(use) : nlohmann::json(nullptr)},
+                      {"use_at_weakest", std::isfinite(use_rom) ? nlohmann::json(use_rom) : nlohmann::json(nullptr)}});
+  }
+  return {{"what", "standing torque on six feet (inverse statics, start pose) against one line at the supply pressure and the other vented (eq. 44)"},
+          {"joints", joints}, {"short_at_pose", short_at_pose}, {"short_at_weakest_angle", short_over_rom},
+          {"worst_joint", worst}, {"worst_use", worst_use}};
+}
+
 nlohmann::json start_balance(const model::Model& model, const sim::RobotDynamics& rd, const std::vector<double>& q0,
-                             const std::vector<Eigen::Vector3d>& feet, double gravity) {
+                             const std::vector<Eigen::Vector3d>& feet, double gravity, const pneumatics::PneumaticModel* pm) {
   constexpr double kIn = 0.0254;
   nlohmann::json b = nlohmann::json::object();
   const Eigen::Vector3d com = sim::robot_com(model, rd, q0);
@@ -203,6 +231,7 @@ nlohmann::json start_balance(const model::Model& model, const sim::RobotDynamics
   nlohmann::json is = {{"foot_force_N", standing.foot_force}, {"feet_body_m", nlohmann::json::array()}};
   for (const auto& f : feet) is["feet_body_m"].push_back({f.x(), f.y(), f.z()});
   b["inverse_statics"] = is;
+  if (pm) b["actuator_capacity"] = actuator_capacity(*pm, q0, standing.torque);
   return b;
 }
 
@@ -240,7 +269,7 @@ void place_rig(BulletRig& rig, const dsl::LoadedScenario& loaded, const model::M
       break;
     }
   }
-  rig.balance = start_balance(model, rig.dynamics, q0, feet, s.dynamics.gravity.si);
+  rig.balance = start_balance(model, rig.dynamics, q0, feet, s.dynamics.gravity.si, rig.pneumatics);
   rig.bullet->restart_from(q0, body, gauge);
 }
 

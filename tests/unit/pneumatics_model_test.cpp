@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "pneumatics/system.h"
+#include "pneumatics/torque_capacity.h"
 #include "pneumatics_test_robot.h"
 
 namespace blaberus::pneumatics {
@@ -93,6 +94,41 @@ TEST(PneumaticModel, FlexorAndExtensorOfAJointCanHaveTheirOwnMomentArms) {
   const double flex_rate = muscle_contraction(flex, dq.data()) - muscle_contraction(flex, q.data());
   const double ext_rate = muscle_contraction(ext, dq.data()) - muscle_contraction(ext, q.data());
   EXPECT_NEAR(std::abs(ext_rate / flex_rate), 0.5, 1e-3);
+}
+
+TEST(PneumaticModel, TorqueCapacityIsOneLineAtTheSupplyAndScalesWithTheMomentArm) {
+  const auto base = pneumatic_robot5(dsl::ForceModelKind::Sarosi, test::without_buckling);
+  const auto doubled = pneumatic_robot5(dsl::ForceModelKind::Sarosi, [](dsl::RobotConfig& c) {
+    test::without_buckling(c);
+    auto& beta = c.pneumatics->joints["front"]["beta"];
+    beta.flexor.moment_arm = dsl::inches(2.0);  // the joint's 1 in, doubled on both lines
+    beta.extensor.moment_arm = dsl::inches(2.0);
+  });
+  const int j = joint_named(base.pm, "RF.beta");
+  ASSERT_GE(j, 0);
+  // At the reference angle every muscle sits at its reference contraction whatever its arm: the
+  // force is the same and the torque doubles exactly.
+  auto q = mid_rom(base.pm);
+  q[static_cast<std::size_t>(j)] = base.pm.lines[static_cast<std::size_t>(2 * j)].muscles[0].spans[0].reference;
+  const auto c1 = torque_capacity(base.pm, q), c2 = torque_capacity(doubled.pm, q);
+  const auto& a = c1[static_cast<std::size_t>(j)];
+  const auto& b = c2[static_cast<std::size_t>(j)];
+  EXPECT_GT(a.toward_positive, 1.0);
+  EXPECT_LT(a.toward_negative, -1.0);
+  EXPECT_NEAR(b.toward_positive, 2 * a.toward_positive, 1e-9 * a.toward_positive);
+  EXPECT_NEAR(b.toward_negative, 2 * a.toward_negative, 1e-9 * -a.toward_negative);
+  // By hand: the flexor alone at the regulator pressure.
+  const double supply = base.pm.supply.regulator_absolute - base.pm.atmosphere;
+  const auto& flex = base.pm.lines[static_cast<std::size_t>(2 * j)].muscles[0];
+  std::vector<double> tau(base.pm.joints.size(), 0.0);
+  add_muscle_torque(flex, muscle_force(base.pm.types[0], base.pm.force_model, supply, muscle_contraction(flex, q.data())), q.data(), tau.data());
+  EXPECT_NEAR(std::max(a.toward_positive, -a.toward_negative) , std::max(tau[static_cast<std::size_t>(j)], -tau[static_cast<std::size_t>(j)]), 1e-9);
+  // The weakest angle of the ROM gives no more than the pose inside it.
+  EXPECT_LE(a.weakest_positive, a.toward_positive + 1e-12);
+  EXPECT_GE(a.weakest_negative, a.toward_negative - 1e-12);
+  EXPECT_DOUBLE_EQ(capacity_use(0.5 * a.toward_positive, a.toward_positive, a.toward_negative), 0.5);
+  EXPECT_DOUBLE_EQ(capacity_use(2 * a.toward_negative, a.toward_positive, a.toward_negative), 2.0);
+  EXPECT_EQ(capacity_use(0, a.toward_positive, a.toward_negative), 0.0);
 }
 
 void add_two_joint_muscle(dsl::RobotConfig& c) {
