@@ -13,7 +13,9 @@ task: study
 seed: 1
 study:
   base: ../ground_walking_tripod.yaml
-  set: {dynamics.sensors.enabled: false, ik.cache.train: true, render: null}
+  # Coxa I drawn from each variant's own geometry (the shipped mesh fits the inclined coxa only);
+  # one snapshot per variant makes the study's contact sheet, the variants side by side.
+  set: {dynamics.sensors.enabled: false, ik.cache.train: true, robot.meshes.legs.front.coxa_I: null, render: {at: [2.4 s], views: [side]}}
   vary:
     - keys: [robot.legs.front.coxa_inclination, robot.rom.design.RF.gamma, robot.rom.design.LF.gamma]
       values:

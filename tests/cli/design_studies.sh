@@ -26,6 +26,7 @@ for r in rows.values():
     assert float(r["min body height [in]"]) > 4, r
 PY
 [ "$(ls "$tmp"/cache/front-*.json | wc -l)" -eq 1 ] || fail "one front network for the straight coxa: $(ls "$tmp"/cache)"
+[ -s "$tmp/coxa/contact_sheet.png" ] || fail "coxa_redesign: no contact sheet of the variants side by side"
 
 "$exe" study run scenarios/studies/tensioning_reflex.yaml --out "$tmp/reflex" --jobs 2 --quiet --variants 2,3 --set walking.duration=1.5s \
   || fail "tensioning_reflex exited $?"
