@@ -104,7 +104,9 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
     if (const json* c = at_path(*b, {"actuator_capacity"})) {
       out.push_back({"joints short of torque standing, at the start pose", value_of(*c, {"short_at_pose"}), "", ""});
       out.push_back({"joints short of torque standing, at the weakest angle of their ROM", value_of(*c, {"short_at_weakest_angle"}), "", ""});
-      out.push_back({"standing torque / capacity, worst joint (" + text_of(at_path(*c, {"worst_joint"})) + ")", 100 * value_of(*c, {"worst_use"}), "%", ""});
+      // The name stays the same whichever joint is worst, so studies can summarise it; the joint
+      // is balance.actuator_capacity.worst_joint.
+      out.push_back({"standing torque / capacity, worst joint", 100 * value_of(*c, {"worst_use"}), "%", ""});
     }
   }
   if (per_joint && m.contains("joints"))

@@ -221,6 +221,7 @@ struct PneumaticsConfig {
   Temperature temperature{293.15};
   Pressure atmosphere_absolute{101325.0};
   Force reflex_tension{10.0};
+  double moment_arm_scale = 1.0;  // every moment arm times this: the sensitivity to the assumed arms
   template <class A>
   void visit(A& a) {
     a.field("muscle_types", muscle_types, "muscle types by name", {.required = true});
@@ -232,6 +233,7 @@ struct PneumaticsConfig {
     a.field("temperature", temperature, "supply air temperature", {.min = "200 K", .max = "400 K"});
     a.field("atmosphere_absolute", atmosphere_absolute, "ambient pressure, absolute", {.min = "50 kPa", .max = "120 kPa"});
     a.field("reflex_tension", reflex_tension, "tension the offline tensioning-reflex pressure keeps in every muscle over the ROM", {.min = "0 N", .max = "1000 N"});
+    a.field("moment_arm_scale", moment_arm_scale, "every moment arm (joints, lines, muscles, also_spans) times this factor; the seed gives no arms, so studies try 0.75 and 1.25", {.min = "0.1", .max = "10"});
   }
 };
 

@@ -159,7 +159,7 @@ PneumaticModel compile_pneumatics(const dsl::PneumaticsConfig& cfg, const model:
           const double arm = mc.moment_arm ? mc.moment_arm->si : lc.moment_arm ? lc.moment_arm->si : ja->moment_arm.si;
           if (!(arm > 0))
             c.error(mpath, "the muscle has no moment arm", "give the joint's moment_arm (both lines), the line's, or the muscle's");
-          m.spans.push_back({gj, arm, ja->reference_angle.si, role == 0 ? flex : -flex, mirror, ja->efficiency});
+          m.spans.push_back({gj, arm * cfg.moment_arm_scale, ja->reference_angle.si, role == 0 ? flex : -flex, mirror, ja->efficiency});
           for (std::size_t s = 0; s < mc.also_spans.size(); ++s) {
             const auto& sc = mc.also_spans[s];
             const int sj = leg.joint_index(sc.joint);
@@ -171,7 +171,7 @@ PneumaticModel compile_pneumatics(const dsl::PneumaticsConfig& cfg, const model:
             double eff = 1.0;
             if (tj != cfg.joints.end())
               if (auto it = tj->second.find(sc.joint); it != tj->second.end()) eff = it->second.efficiency;
-            m.spans.push_back({leg.first_joint + sj, sc.moment_arm.si, sc.reference_angle.si,
+            m.spans.push_back({leg.first_joint + sj, sc.moment_arm.si * cfg.moment_arm_scale, sc.reference_angle.si,
                                sc.shortens_with == dsl::Flexion::Positive ? 1.0 : -1.0, static_cast<double>(leg.mirror_sign[static_cast<std::size_t>(sj)]), eff});
           }
           line.dead_volume += pm.types[static_cast<std::size_t>(m.type)].fitting_volume;

@@ -42,4 +42,16 @@ for j in ("gamma", "beta", "alpha", "cf", "ft"):
 air = "air per second at standard conditions [L/s]"
 assert float(rows["true"][air]) > float(rows["false"][air]), (rows["true"][air], rows["false"][air])
 PY
-echo "design_studies: coxa_redesign (2 of 5 variants) and tensioning_reflex (2 of 6) as documented"
+"$exe" study run scenarios/studies/actuator_capacity.yaml --out "$tmp/capacity" --jobs 2 --quiet --set walking.duration=3s --set walking.settle=1.2s \
+  || fail "actuator_capacity exited $?"
+python3 - "$tmp/capacity" <<'PY' || fail "actuator_capacity summary: $(cat "$tmp"/capacity/summary.md)"
+import csv, json, sys
+d = sys.argv[1]
+rows = {r["robot.pneumatics.moment_arm_scale"]: r for r in csv.DictReader(open(f"{d}/summary.csv"))}
+assert set(rows) == {"0.75", "1", "1.25"} and all(r["status"] == "complete" for r in rows.values()), rows
+use = {k: float(r["standing torque / capacity, worst joint [%]"]) for k, r in rows.items()}
+# Longer arms give more torque at the start pose: the worst joint's share falls.
+assert use["0.75"] > use["1"] > use["1.25"] > 0, use
+assert rows["1"]["joints short of torque standing, at the start pose"] == "0", rows["1"]
+PY
+echo "design_studies: coxa_redesign (2 of 5 variants), tensioning_reflex (2 of 6) and actuator_capacity (3, short) as documented"
