@@ -2,6 +2,8 @@
 // null instead of throwing: a dynamics run that fell or stopped early still gets a report.
 #include "analysis/walking_metrics.h"
 
+#include "analysis/clearance.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -307,7 +309,6 @@ json contacts(const WalkingTrace& tr) {
 json clearance(const WalkingTrace& tr, const Window& w) {
   if (tr.clearance.empty()) return {{"reason", "no ground under the robot (air walking) or not computed"}};
   if (!w.reason.empty()) return {{"reason", w.reason}};
-  static constexpr std::array<const char*, 3> kPoints{"coxa_I_end", "cf", "ft"};
   json legs = json::object();
   std::array<Stats, 3> all_swing, all_stance;
   for (std::size_t l = 0; l < tr.leg_names.size() && l < tr.clearance.size(); ++l) {
@@ -324,12 +325,12 @@ json clearance(const WalkingTrace& tr, const Window& w) {
       }
     json e;
     for (std::size_t p = 0; p < 3; ++p)
-      e[kPoints[p]] = {{"swing_min_in", num(swing[p].lo / kIn)}, {"stance_min_in", num(stance[p].lo / kIn)}};
+      e[kClearancePoints[p]] = {{"swing_min_in", num(swing[p].lo / kIn)}, {"stance_min_in", num(stance[p].lo / kIn)}};
     legs[tr.leg_names[l]] = e;
   }
   json lowest;
   for (std::size_t p = 0; p < 3; ++p)
-    lowest[kPoints[p]] = {{"swing_min_in", num(all_swing[p].lo / kIn)}, {"stance_min_in", num(all_stance[p].lo / kIn)}};
+    lowest[kClearancePoints[p]] = {{"swing_min_in", num(all_swing[p].lo / kIn)}, {"stance_min_in", num(all_stance[p].lo / kIn)}};
   return {{"legs", legs}, {"all_legs", lowest}};
 }
 

@@ -1,5 +1,6 @@
 #include "analysis/walking_trace.h"
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "common/errors.h"
@@ -17,6 +18,12 @@ std::vector<double> column(record::MemorySink& memory, const std::string& name, 
 }
 
 }  // namespace
+
+Eigen::Matrix3d body_rotation(const Eigen::Vector3d& r) {
+  return (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
 
 WalkingTrace walking_trace_from_signals(record::MemorySink& memory, const seam::PlantLayout& layout, bool with_contact) {
   WalkingTrace tr;

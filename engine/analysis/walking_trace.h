@@ -40,6 +40,9 @@ struct WalkingTrace {
   double settle = 0;        // [s] metrics ignore samples before this
 };
 
+// The body's orientation from a body_rpy sample (yaw, then pitch, then roll: z-y-x).
+Eigen::Matrix3d body_rotation(const Eigen::Vector3d& rpy);
+
 // The signals of the README's scheme (record/signal_scheme.h) as a trace: joint angles and
 // targets, foot targets and positions, stance, and when recorded foot contact and the body's
 // pose. Without body.* signals the body is taken as held at the origin (a plant without a world,

@@ -76,10 +76,6 @@ bool fits(const model::Model& model, const model::LegModel& leg, const ik::Netwo
   }
 }
 
-ik::GridBox to_box(const dsl::GridBoxConfig& b) {
-  return {{b.x[0].si, b.y[0].si, b.z[0].si}, {b.x[1].si, b.y[1].si, b.z[1].si}, b.spacing.si};
-}
-
 ik::NetworkWeights network_from_cache(const dsl::LoadedScenario& loaded, const model::Model& model, const std::string& type) {
   const auto& c = loaded.scenario.ik.cache;
   const auto& leg = ik::right_leg_of_type(model, type);
@@ -92,10 +88,30 @@ ik::NetworkWeights network_from_cache(const dsl::LoadedScenario& loaded, const m
 
 }  // namespace
 
+ik::GridBox grid_box(const dsl::GridBoxConfig& c) {
+  return {Eigen::Vector3d(c.x[0].si, c.y[0].si, c.z[0].si), Eigen::Vector3d(c.x[1].si, c.y[1].si, c.z[1].si), c.spacing.si};
+}
+
+void check_grid_box(const dsl::LoadedScenario& loaded, const dsl::GridBoxConfig& c, const std::string& key, std::vector<Diagnostic>& diags) {
+  const std::array<const std::array<dsl::Length, 2>*, 3> axes{&c.x, &c.y, &c.z};
+  const std::size_t before = diags.size();
+  for (std::size_t a = 0; a < 3; ++a)
+    if ((*axes[a])[0].si > (*axes[a])[1].si) {
+      const std::string k = key + "." + std::string(1, "xyz"[a]);
+      diags.push_back({dsl::source_of(loaded, k), k, "the range's min is above its max", "write [min, max]"});
+    }
+  if (diags.size() != before) return;
+  try {
+    ik::grid_targets(grid_box(c));
+  } catch (const InputError& e) {
+    diags.push_back({dsl::source_of(loaded, key), key, e.diagnostics().front().message, ""});
+  }
+}
+
 ik::LegTrainingSettings cache_settings(const dsl::LoadedScenario& loaded, const model::LegModel& leg) {
   const auto& c = loaded.scenario.ik.cache;
   ik::LegTrainingSettings s;
-  s.box = to_box(cache_box(c, leg.type));
+  s.box = grid_box(cache_box(c, leg.type));
   s.mmp = mmp_options(loaded.scenario.ik.mmp, leg);
   s.training.hidden = c.hidden > 0 ? c.hidden : ik::seed_hidden_size(leg.type);
   s.training.seed = c.seed;
@@ -132,10 +148,11 @@ void check_ik_config(const dsl::LoadedScenario& loaded, const model::Model& mode
       load_named(loaded, *leg);
       const auto& b = cache_box(ik.cache, leg->type);
       const std::string key = "ik.cache." + leg->type;
-      if (b.x[0].si > b.x[1].si || b.y[0].si > b.y[1].si || b.z[0].si > b.z[1].si)
-        diags.push_back({dsl::source_of(loaded, key), key, "a range is written [max, min]", "write [min, max]"});
-      else if (const auto n = ik::grid_targets(to_box(b)).size(); n < 50)
-        diags.push_back({dsl::source_of(loaded, key), key, fmt::format("the box has only {} grid points", n), "use a larger box or a smaller spacing"});
+      const std::size_t before = diags.size();
+      check_grid_box(loaded, b, key, diags);
+      if (diags.size() == before)
+        if (const auto n = ik::grid_targets(grid_box(b)).size(); n < 50)
+          diags.push_back({dsl::source_of(loaded, key), key, fmt::format("the box has only {} grid points", n), "use a larger box or a smaller spacing"});
     } catch (const InputError& e) {
       diags.insert(diags.end(), e.diagnostics().begin(), e.diagnostics().end());
     }

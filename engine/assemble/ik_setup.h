@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dsl/scenario.h"
+#include "ik/grid.h"
 #include "ik/leg_solver.h"
 #include "ik/leg_training.h"
 #include "ik/mmp.h"
@@ -18,6 +19,11 @@ ik::MmpOptions mmp_options(const dsl::MmpConfig& cfg, const model::LegModel& leg
 // missing or unfitting weights files), as diagnostics.
 void check_ik_config(const dsl::LoadedScenario& loaded, const model::Model& model, const std::vector<std::string>& legs,
                      std::vector<Diagnostic>& diags);
+
+ik::GridBox grid_box(const dsl::GridBoxConfig& cfg);
+// A box's problems (a range written [max, min], too many points) at the key that is wrong.
+void check_grid_box(const dsl::LoadedScenario& loaded, const dsl::GridBoxConfig& cfg, const std::string& key,
+                    std::vector<Diagnostic>& diags);
 
 // How `ik.cache` trains the network of this (right-side) leg's type.
 ik::LegTrainingSettings cache_settings(const dsl::LoadedScenario& loaded, const model::LegModel& leg);

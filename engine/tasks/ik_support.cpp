@@ -12,26 +12,6 @@ constexpr double kIn = 0.0254;
 using dsl::Length;
 }
 
-void check_grid_box(const dsl::LoadedScenario& loaded, const dsl::GridBoxConfig& c, const std::string& key, std::vector<Diagnostic>& diags) {
-  const std::array<const std::array<Length, 2>*, 3> axes{&c.x, &c.y, &c.z};
-  const std::size_t before = diags.size();
-  for (std::size_t a = 0; a < 3; ++a)
-    if ((*axes[a])[0].si > (*axes[a])[1].si) {
-      const std::string k = key + "." + std::string(1, "xyz"[a]);
-      diags.push_back({dsl::source_of(loaded, k), k, "the range's min is above its max", "write [min, max]"});
-    }
-  if (diags.size() != before) return;
-  try {
-    ik::grid_targets(grid_box(c));
-  } catch (const InputError& e) {
-    diags.push_back({dsl::source_of(loaded, key), key, e.diagnostics().front().message, ""});
-  }
-}
-
-ik::GridBox grid_box(const dsl::GridBoxConfig& c) {
-  return {Eigen::Vector3d(c.x[0].si, c.y[0].si, c.z[0].si), Eigen::Vector3d(c.x[1].si, c.y[1].si, c.z[1].si), c.spacing.si};
-}
-
 dsl::GridBoxConfig default_grid_box(const std::string& type) {
   using dsl::inches;
   dsl::GridBoxConfig b;  // the seed's front/middle box

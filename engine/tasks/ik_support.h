@@ -4,16 +4,15 @@
 #include <filesystem>
 #include <vector>
 
+#include "assemble/ik_setup.h"
 #include "dsl/scenario.h"
 #include "ik/grid.h"
 #include "tasks/task.h"
 
 namespace blaberus::tasks {
 
-ik::GridBox grid_box(const dsl::GridBoxConfig& cfg);
-// A box's problems (a range written [max, min], too many points) at the key that is wrong.
-void check_grid_box(const dsl::LoadedScenario& loaded, const dsl::GridBoxConfig& cfg, const std::string& key,
-                    std::vector<Diagnostic>& diags);
+using assemble::check_grid_box;  // assemble/ik_setup.h: the cache's boxes use them too
+using assemble::grid_box;
 
 // The seed's grid boxes (section 3.2.2) for middle and rear legs; for the front leg the seed
 // repeats the middle box, which misses most of its own validation path (x 0..8 in, swing apex

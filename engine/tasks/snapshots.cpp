@@ -62,10 +62,7 @@ render::Timeline trace_timeline(const model::Model& model, const analysis::Walki
     }
     p.rest_on_ground = !body_in_world;
     if (body_in_world && k < tr.body_pos.size()) {
-      const auto& r = tr.body_rpy[k];
-      p.body.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
-                         Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
-                            .toRotationMatrix();
+      p.body.linear() = analysis::body_rotation(tr.body_rpy[k]);
       p.body.translation() = tr.body_pos[k];
     }
     return p;
