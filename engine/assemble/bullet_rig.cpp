@@ -114,9 +114,11 @@ void BulletRig::add_metrics(nlohmann::json& metrics) const {
 
 void BulletRig::write_files(const record::RunFolder& run) const {
   nlohmann::json links = nlohmann::json::array();
-  for (const auto& l : dynamics.links)
+  for (const auto& l : dynamics.links) {
     links.push_back({{"joint", l.name}, {"segment", l.segment}, {"mass_kg", l.mass}, {"com_m", {l.com.x(), l.com.y(), l.com.z()}},
                      {"principal_inertia_kg_m2", {l.inertia.x(), l.inertia.y(), l.inertia.z()}}, {"inertia_assumed", l.inertia_assumed}});
+    if ((l.tip - l.end).norm() > 0) links.back()["tarsus"] = {{"mass_kg", l.tarsus_mass}, {"foot_m", {l.tip.x(), l.tip.y(), l.tip.z()}}};
+  }
   const auto& b = balance;
   nlohmann::json out{{"body_mass_kg", dynamics.body_mass},
                      {"body_com_m", {dynamics.body_com.x(), dynamics.body_com.y(), dynamics.body_com.z()}},
@@ -244,7 +246,7 @@ void place_rig(BulletRig& rig, const dsl::LoadedScenario& loaded, const model::M
   const std::vector<Eigen::Vector3d> feet = sim::feet_in_body(model, q0);
   double reach = 0;
   for (const auto& leg : model.legs)
-    reach = std::max(reach, leg.attachment.norm() + leg.l1.norm() + leg.l2.norm() + leg.l3.norm() + leg.l4.norm());
+    reach = std::max(reach, leg.attachment.norm() + leg.l1.norm() + leg.l2.norm() + leg.l3.norm() + leg.l4.norm() + leg.l5.norm());
   // The height at which the lowest foot (over the terrain under it) just touches.
   double touch = -1e9;
   for (const auto& f : feet) touch = std::max(touch, rig.terrain.height(f.x(), f.y()) - f.z() + radius);

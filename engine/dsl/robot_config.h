@@ -82,6 +82,20 @@ struct SegmentConfig {
   }
 };
 
+// A tarsus below the tibia (seed 9.6: the animal's gives it elevation and grip). Rigid with the
+// tibia: no joint, the foot moves to its end.
+struct TarsusConfig {
+  Length length;
+  Angle angle{0};
+  Mass mass{0};
+  template <class A>
+  void visit(A& a) {
+    a.field("length", length, "tarsus length, from the tibia's end to the foot", {.required = true, .min = "0 m", .max = "5 m"});
+    a.field("angle", angle, "tarsus direction from the tibia's line, about the FT axis (positive as FT turns); 0: straight on", {.min = "-90 deg", .max = "90 deg"});
+    a.field("mass", mass, "tarsus mass, carried by the tibia's rigid body (a uniform rod along the tarsus)", {.min = "0 kg", .max = "1000 kg"});
+  }
+};
+
 struct LegTypeConfig {
   Vec3L attachment{};                       // BC joint in the body frame, right-side leg
   std::vector<RotationConfig> coxa_I_rotations;
@@ -92,6 +106,7 @@ struct LegTypeConfig {
   Vec3L coxa_II{};                          // l2
   Length femur, tibia;                      // |l3|, |l4|
   std::optional<std::array<Length, 4>> table_lengths;  // the seed's segment table, for a check
+  std::optional<TarsusConfig> tarsus;      // none by default
   std::map<std::string, SegmentConfig> segments;
   template <class A>
   void visit(A& a) {
@@ -107,6 +122,7 @@ struct LegTypeConfig {
     a.field("femur", femur, "femur length |l3|", {.required = true, .min = "0 m", .max = "5 m"});
     a.field("tibia", tibia, "tibia length |l4|", {.required = true, .min = "0 m", .max = "5 m"});
     a.field("table_lengths", table_lengths, "segment lengths L1..L4 as the seed's tables give them; the compile step checks the vectors agree", {.min = "0 m", .max = "5 m"});
+    a.field("tarsus", tarsus, "a tarsus segment below the tibia, rigid with it (none by default): the foot sits at its end");
     a.field("segments", segments, "mass properties per segment (seed table 8)");
   }
 };

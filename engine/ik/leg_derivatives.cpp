@@ -54,7 +54,7 @@ void foot_derivatives(const model::LegModel& leg, std::span<const double> q, Foo
   w.rotate(model::Axis::Z, n - 2, 0.0);
   w.translate(leg.l3);
   w.rotate(model::Axis::Z, n - 1, 0.0);
-  w.translate(leg.l4);
+  w.translate(leg.tibia_to_foot());
 
   // Left legs: the chain runs with mirrored angles (d angle / dq = mirror_sign) and the result
   // is mirrored in y; both are applied to the axes here, so J and H come out in the leg's frame.

@@ -40,7 +40,7 @@ LegPose forward_kinematics(const LegModel& leg, std::span<const double> q) {
   r = r * model::rotation(model::Axis::Z, right_angle(leg, q, n - 2));
   p.bc_frame[3] = p.bc_frame[2] + r * leg.l3;
   r = r * model::rotation(model::Axis::Z, right_angle(leg, q, n - 1));
-  p.bc_frame[4] = p.bc_frame[3] + r * leg.l4;
+  p.bc_frame[4] = p.bc_frame[3] + r * leg.tibia_to_foot();
   for (int i = 0; i < LegPose::kPoints; ++i) {
     if (leg.side == model::Side::Left) p.bc_frame[i].y() = -p.bc_frame[i].y();
     p.body_frame[i] = leg.attachment + p.bc_frame[i];
@@ -51,8 +51,8 @@ LegPose forward_kinematics(const LegModel& leg, std::span<const double> q) {
 Vector3d foot_position(const LegModel& leg, std::span<const double> q) {
   assert(static_cast<int>(q.size()) == leg.dof());
   const int n = leg.dof();
-  // Innermost first: p = C01 (l1 + C12 (l2 + Rz(cf) (l3 + Rz(ft) l4))).
-  Vector3d v = model::rotation(model::Axis::Z, right_angle(leg, q, n - 1)) * leg.l4 + leg.l3;
+  // Innermost first: p = C01 (l1 + C12 (l2 + Rz(cf) (l3 + Rz(ft) (l4 + l5)))), l5 the tarsus.
+  Vector3d v = model::rotation(model::Axis::Z, right_angle(leg, q, n - 1)) * leg.tibia_to_foot() + leg.l3;
   v = model::rotation(model::Axis::Z, right_angle(leg, q, n - 2)) * v + leg.l2;
   v = chain(leg, leg.c12, q) * v + leg.l1;
   v = chain(leg, leg.c01, q) * v;

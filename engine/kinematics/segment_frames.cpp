@@ -5,7 +5,7 @@
 namespace blaberus::kinematics {
 namespace {
 
-constexpr std::array<const char*, 6> kNames{"gamma_link", "coxa_I", "coxa_II", "femur", "tibia", "foot"};
+constexpr std::array<const char*, 7> kNames{"gamma_link", "coxa_I", "coxa_II", "femur", "tibia", "tarsus", "foot"};
 
 double right_angle(const model::LegModel& leg, std::span<const double> q, int j) {
   return leg.mirror_sign[static_cast<std::size_t>(j)] * q[static_cast<std::size_t>(j)];
@@ -41,7 +41,9 @@ std::string segment_names() {
 }
 
 bool has_segment(const model::LegModel& leg, Segment s) {
-  return s != Segment::GammaLink || joint_rotations(leg.c01) >= 2;
+  if (s == Segment::GammaLink) return joint_rotations(leg.c01) >= 2;
+  if (s == Segment::Tarsus) return leg.has_tarsus();
+  return true;
 }
 
 Eigen::Matrix3d side_mirror(const model::LegModel& leg) {
@@ -83,6 +85,10 @@ std::vector<SegmentFrame> segment_frames(const model::LegModel& leg, std::span<c
   r = r * model::rotation(model::Axis::Z, right_angle(leg, q, n - 1));
   add(Segment::Tibia, r, p);
   p += r * leg.l4;
+  if (leg.has_tarsus()) {
+    add(Segment::Tarsus, r, p);
+    p += r * leg.l5;
+  }
   add(Segment::Foot, r, p);
   return out;
 }

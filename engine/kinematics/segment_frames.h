@@ -9,6 +9,7 @@
 //   coxa_II     origin end of coxa I, axes after C01 C12; runs along l2
 //   femur       origin CF joint, axes after Rz(cf); runs along l3
 //   tibia       origin FT joint, axes after Rz(ft); runs along l4
+//   tarsus      origin the tibia's end, tibia axes; runs along l5 (only legs with a tarsus)
 //   foot        origin the foot point, tibia axes
 // Left legs are the mirror image in the body's x-z plane: their transforms contain the
 // reflection y -> -y, so a right-side mesh drawn with them is the left leg's mirrored mesh.
@@ -22,14 +23,15 @@
 
 namespace blaberus::kinematics {
 
-enum class Segment { GammaLink, CoxaI, CoxaII, Femur, Tibia, Foot };
-inline constexpr std::array<Segment, 6> kSegments{Segment::GammaLink, Segment::CoxaI, Segment::CoxaII,
-                                                  Segment::Femur,     Segment::Tibia, Segment::Foot};
+enum class Segment { GammaLink, CoxaI, CoxaII, Femur, Tibia, Tarsus, Foot };
+inline constexpr std::array<Segment, 7> kSegments{Segment::GammaLink, Segment::CoxaI, Segment::CoxaII, Segment::Femur,
+                                                  Segment::Tibia,     Segment::Tarsus, Segment::Foot};
 const char* segment_name(Segment s);                // "gamma_link", "coxa_I", ...
 bool parse_segment(const std::string& name, Segment& out);
 std::string segment_names();                         // "gamma_link, coxa_I, ..." for messages
 
-// True when the leg type has this segment (only a C01 with two joints has a gamma link).
+// True when the leg type has this segment (only a C01 with two joints has a gamma link, only a
+// leg type with a tarsus a tarsus).
 bool has_segment(const model::LegModel& leg, Segment s);
 
 struct SegmentFrame {

@@ -21,6 +21,7 @@ Eigen::Vector3d proximal_joint_axis(const model::LegModel& leg, Segment s) {
     case Segment::CoxaII: return last_joint_axis(leg.c12, Eigen::Vector3d::Zero());
     case Segment::Femur:
     case Segment::Tibia: return Eigen::Vector3d::UnitZ();
+    case Segment::Tarsus:  // rigid with the tibia: no joint to draw
     case Segment::Foot: break;
   }
   return Eigen::Vector3d::Zero();
@@ -50,6 +51,7 @@ TriangleMesh generate_segment(const model::LegModel& leg, Segment s, const Gener
     case Segment::CoxaII: tube(leg.l2, z.coxa_radius); break;
     case Segment::Femur: tube(leg.l3, z.femur_radius); break;
     case Segment::Tibia: tube(leg.l4, z.tibia_radius); break;
+    case Segment::Tarsus: tube(leg.l5, 0.8 * z.tibia_radius); break;
     case Segment::Foot: m.append(sphere(z.foot_radius)); break;
   }
   return m;

@@ -62,6 +62,7 @@ std::array<float, 3> default_colour(std::optional<Segment> s) {
     case Segment::CoxaII: return {0.85f, 0.62f, 0.25f};
     case Segment::Femur: return {0.25f, 0.50f, 0.78f};
     case Segment::Tibia: return {0.35f, 0.65f, 0.40f};
+    case Segment::Tarsus: return {0.55f, 0.40f, 0.30f};
     case Segment::Foot: return {0.15f, 0.15f, 0.15f};
   }
   return {0.7f, 0.7f, 0.7f};
@@ -95,6 +96,7 @@ std::string misfit(const SegmentMesh& sm, const model::LegModel& leg, Segment s)
     case Segment::CoxaII: end = leg.l2; break;
     case Segment::Femur: end = leg.l3; break;
     case Segment::Tibia: end = leg.l4; break;
+    case Segment::Tarsus: end = leg.l5; break;
     default: return {};  // the gamma link and the foot end where they start
   }
   const double nearest = distance_to(*sm.mesh, sm.offset.inverse() * end);  // the offset is rigid

@@ -124,6 +124,11 @@ struct Compiler {
     const Vector3d d2 = leg.l2.normalized();
     leg.l3 = t.femur.si * Vector3d(-d2.y(), d2.x(), d2.z());  // Rz(+90 deg) d2: perpendicular to coxa II
     leg.l4 = t.tibia.si * d2;                                  // perpendicular to the femur
+    if (t.tarsus) {
+      // Straight on from the tibia, turned about the FT (z) axis by its angle.
+      leg.l5 = t.tarsus->length.si * (rotation(Axis::Z, t.tarsus->angle.si) * d2);
+      leg.tarsus_mass = t.tarsus->mass.si;
+    }
     if (t.table_lengths) {
       const double tab[4] = {(*t.table_lengths)[0].si, (*t.table_lengths)[1].si, (*t.table_lengths)[2].si,
                              (*t.table_lengths)[3].si};
@@ -189,6 +194,9 @@ struct Compiler {
 void hash_chain(Fnv1a64& h, const LegModel& l) {
   for (const auto* v : {&l.l1, &l.l2, &l.l3, &l.l4})
     for (int i = 0; i < 3; ++i) h.add((*v)(i));
+  // Only a leg with a tarsus hashes it, so legs without one keep their fingerprints.
+  if (l.has_tarsus())
+    for (int i = 0; i < 3; ++i) h.add(l.l5(i));
   for (const auto* rs : {&l.c01, &l.c12})
     for (const auto& r : *rs) {
       h.add(std::string(1, "xyz"[static_cast<int>(r.axis)]));

@@ -58,6 +58,10 @@ struct LegModel {
   // The right-side chain; left legs evaluate it with mirrored angles and mirror the result.
   std::vector<Rotation> c01, c12;
   Vector3d l1, l2, l3, l4;
+  Vector3d l5 = Vector3d::Zero();     // the tarsus in the tibia's frame (zero: none)
+  double tarsus_mass = 0.0;           // [kg], carried by the tibia's rigid body
+  bool has_tarsus() const { return l5.squaredNorm() > 0.0; }
+  Vector3d tibia_to_foot() const { return l4 + l5; }  // FT joint to foot, tibia frame
   double coxa_inclination = 0.0;      // [rad] angle of l1 behind the lateral axis
   std::vector<std::string> joints;    // names, canonical order
   std::vector<int> mirror_sign;       // per joint: -1 for z/x axes on left legs, else +1

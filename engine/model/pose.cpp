@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "common/errors.h"
+#include "model/angle_convention.h"
 #include "common/text.h"
 #include "dsl/tree.h"
 
@@ -62,7 +64,14 @@ Pose pose_from_config(const model::Model& m, const dsl::PoseConfig& c, const dsl
       }
     }
   }
+  std::optional<AngleConvention> conv;
+  for (const auto& [value, n] : dsl::EnumNames<AngleConvention>::names)
+    if (c.convention == n) conv = value;
+  if (!conv) diags.push_back({loc("convention"), "convention", "no angle convention '" + c.convention + "'", "engine, appendix, yobotics or cockroach"});
   if (!diags.empty()) throw InputError(std::move(diags));
+  // Joints the file leaves out are 0 in its own convention, like the ones it names.
+  if (*conv != AngleConvention::Engine)
+    for (std::size_t l = 0; l < m.legs.size(); ++l) p.q[l] = to_engine(m.legs[l], p.q[l], *conv);
   if (c.body_height) p.body_height = c.body_height->si;
   return p;
 }

@@ -148,18 +148,22 @@ void BulletWorld::add_colliders() {
     bool carries_foot = false;
     for (const auto& f : rd_.feet) carries_foot |= f.link == i;
     // A capsule that ends at the foot would meet the ground before the foot sphere: stop it so
-    // its cap ends where the sphere begins.
-    const Vector3d full = l.end - l.pivot;
-    const double trim = carries_foot ? o_.segment_radius + o_.foot_radius : 0.0;
-    const Vector3d seg = full.norm() > trim ? Vector3d(full * (1.0 - trim / full.norm())) : Vector3d::Zero();
-    if (seg.norm() > 1e-6) {
+    // its cap ends where the sphere begins. A tarsus is a second capsule, from the tibia's end.
+    auto capsule = [&](const Vector3d& from, const Vector3d& to, bool trim_for_foot) {
+      const Vector3d full = to - from;
+      const double trim = trim_for_foot ? o_.segment_radius + o_.foot_radius : 0.0;
+      const Vector3d seg = full.norm() > trim ? Vector3d(full * (1.0 - trim / full.norm())) : Vector3d::Zero();
+      if (seg.norm() <= 1e-6) return;
       // btCapsuleShape runs along its local y axis.
       auto cap = std::make_unique<btCapsuleShape>(o_.segment_radius, seg.norm());
       const Vector3d dir = Lt * seg.normalized();
       const Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitY(), dir).toRotationMatrix();
-      c->addChildShape(btTransform(bt_rotation(R), bt(Vector3d(Lt * (l.pivot + 0.5 * seg - l.com)))), cap.get());
+      c->addChildShape(btTransform(bt_rotation(R), bt(Vector3d(Lt * (from + 0.5 * seg - l.com)))), cap.get());
       impl_->shapes.push_back(std::move(cap));
-    }
+    };
+    const bool tarsus = (l.tip - l.end).norm() > 1e-9;
+    capsule(l.pivot, l.end, carries_foot && !tarsus);
+    if (tarsus) capsule(l.end, l.tip, carries_foot);
     bool foot_here = false;
     for (std::size_t f = 0; f < rd_.feet.size(); ++f)
       if (rd_.feet[f].link == i && o_.feet_collide) {

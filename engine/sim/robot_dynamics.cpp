@@ -59,6 +59,9 @@ Vector3d joint_axis(const model::LegModel& leg, std::vector<double> q, int j) {
   return Vector3d(w(2, 1), w(0, 2), w(1, 0)).normalized();
 }
 
+// The inertia tensor of a point mass m at offset d, about the reference point (parallel axes).
+Matrix3d shifted(double m, const Vector3d& d) { return m * (d.squaredNorm() * Matrix3d::Identity() - d * d.transpose()); }
+
 Matrix3d rod_inertia(double m, const Vector3d& along) {
   const double r = kRodRadius, len = along.norm();
   if (len < 1e-9) return Matrix3d::Identity() * 0.4 * m * r * r;
@@ -93,6 +96,9 @@ RobotDynamics robot_dynamics(const model::Model& model, const dsl::SourceMap* so
       l.pivot = pose.body_frame[static_cast<std::size_t>(place.point)];
       const int end_point = j + 1 < leg.dof() ? places[static_cast<std::size_t>(j + 1)].point : 4;
       l.end = pose.body_frame[static_cast<std::size_t>(end_point)];
+      l.tip = l.end;
+      // The tibia's link carries a tarsus rigidly: its segment ends where the tarsus starts.
+      if (j + 1 == leg.dof() && leg.has_tarsus()) l.end = frame_of(leg, q0, Segment::Tarsus).translation();
       l.axis = joint_axis(leg, q0, j);
       l.lower = leg.rom[static_cast<std::size_t>(j)].min;
       l.upper = leg.rom[static_cast<std::size_t>(j)].max;
@@ -118,6 +124,16 @@ RobotDynamics robot_dynamics(const model::Model& model, const dsl::SourceMap* so
       } else {
         inertia = rod_inertia(l.mass, l.end - l.pivot);
         l.inertia_assumed = true;
+      }
+      if (leg.has_tarsus() && j + 1 == leg.dof() && leg.tarsus_mass > 0) {
+        // One rigid body of tibia and tarsus: masses add, inertias move to the joint centre.
+        const double mt = leg.tarsus_mass, m = l.mass + mt;
+        const Vector3d ct = 0.5 * (l.end + l.tip);
+        const Vector3d c = (l.mass * l.com + mt * ct) / m;
+        inertia = inertia + shifted(l.mass, l.com - c) + rod_inertia(mt, l.tip - l.end) + shifted(mt, ct - c);
+        l.mass = m;
+        l.com = c;
+        l.tarsus_mass = mt;
       }
       const Eigen::SelfAdjointEigenSolver<Matrix3d> eig(inertia);
       l.inertia = eig.eigenvalues();

@@ -25,7 +25,9 @@ struct LinkDynamics {
   int parent = -1;         // link index of the parent, -1 for the body
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();  // joint position [m]
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit joint axis
-  Eigen::Vector3d end = Eigen::Vector3d::Zero();    // where the link's segment ends (next pivot or the foot) [m]
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();    // where the link's segment ends (next pivot, the foot or the tarsus) [m]
+  Eigen::Vector3d tip = Eigen::Vector3d::Zero();    // where the rigid body ends: the foot past a tarsus, else `end` [m]
+  double tarsus_mass = 0;                           // [kg] of `mass`, a rod from `end` to `tip`
   double mass = 0;                                  // [kg]
   Eigen::Vector3d com = Eigen::Vector3d::Zero();    // [m]
   Eigen::Matrix3d principal = Eigen::Matrix3d::Identity();  // columns: principal axes (a proper rotation)

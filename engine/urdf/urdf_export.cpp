@@ -104,6 +104,10 @@ std::vector<Step> chain(const model::LegModel& leg) {
   rot({model::Axis::Z, leg.dof() - 1, 0.0});
   mark(Segment::Tibia, leg.l4);
   move(leg.l4);
+  if (leg.has_tarsus()) {
+    mark(Segment::Tarsus, leg.l5);
+    move(leg.l5);
+  }
   mark(Segment::Foot, Eigen::Vector3d::Zero());
   return s;
 }
@@ -120,6 +124,7 @@ const model::SegmentMass* mass_of(const model::LegModel& leg, Segment s, bool ha
     case Segment::CoxaII: return find("coxa");
     case Segment::Femur: return find("femur");
     case Segment::Tibia: return find("tibia");
+    case Segment::Tarsus:  // its mass is the leg's tarsus_mass (export_urdf)
     case Segment::Foot: return nullptr;
   }
   return nullptr;
@@ -212,8 +217,10 @@ std::string export_urdf(const model::Model& m, const mesh::RobotMeshes& meshes, 
   std::string links, joints;
   // The body: what the legs' segment masses leave of the total, as a box of the body's size.
   double legs_mass = 0;
-  for (const auto& leg : m.legs)
+  for (const auto& leg : m.legs) {
     for (const auto& s : leg.segments) legs_mass += s.mass;
+    legs_mass += leg.tarsus_mass;
+  }
   {
     LinkText body;
     body.name = "base_link";
@@ -264,9 +271,14 @@ std::string export_urdf(const model::Model& m, const mesh::RobotMeshes& meshes, 
     bool cur_is_body = true;
     Eigen::Affine3d t = translation(leg.attachment);
     std::optional<Segment> cur_mass_segment;
+    model::SegmentMass tarsus;
+    tarsus.name = "tarsus";
+    tarsus.mass = leg.tarsus_mass;
     auto flush = [&]() {
       if (cur_is_body) return;
-      const model::SegmentMass* sm = cur_mass_segment ? mass_of(leg, *cur_mass_segment, has_coxa_II_link) : nullptr;
+      const model::SegmentMass* sm = cur_mass_segment == Segment::Tarsus ? &tarsus
+                                     : cur_mass_segment                  ? mass_of(leg, *cur_mass_segment, has_coxa_II_link)
+                                                                         : nullptr;
       links += link_xml(cur, inertial(sm, cur));
     };
     for (std::size_t k = 0; k < steps.size(); ++k) {
@@ -293,15 +305,20 @@ std::string export_urdf(const model::Model& m, const mesh::RobotMeshes& meshes, 
           break;
         }
         case Step::Mark: {
-          if (s.segment == Segment::Foot) {
+          if (s.segment == Segment::Foot || s.segment == Segment::Tarsus) {
+            // Rigid with the tibia: a fixed joint to a link of its own (the tarsus carries its mass).
+            const char* part = kinematics::segment_name(s.segment);
             joints += fmt::format(
-                "  <joint name=\"{}_foot_joint\" type=\"fixed\">\n    <parent link=\"{}\"/>\n    <child link=\"{}_foot\"/>\n    {}\n  </joint>\n",
-                leg.name, xml_escape(cur.name), leg.name, origin(t));
+                "  <joint name=\"{}_{}_joint\" type=\"fixed\">\n    <parent link=\"{}\"/>\n    <child link=\"{}_{}\"/>\n    {}\n  </joint>\n",
+                leg.name, part, xml_escape(cur.name), leg.name, part, origin(t));
             flush();
             cur = LinkText{};
-            cur.name = leg.name + "_foot";
+            cur.name = leg.name + "_" + part;
             cur_is_body = false;
-            cur_mass_segment.reset();
+            if (s.segment == Segment::Tarsus)
+              cur_mass_segment = Segment::Tarsus;
+            else
+              cur_mass_segment.reset();
             t = Eigen::Affine3d::Identity();
           }
           const auto* sm = meshes.find(leg.type, s.segment);
