@@ -334,6 +334,39 @@ json clearance(const WalkingTrace& tr, const Window& w) {
   return {{"legs", legs}, {"all_legs", lowest}};
 }
 
+// Seed 9.4 (figure 92): Robot V's inclined coxa puts the front foot behind its BC joint, so it
+// swings forward on beta. Per leg, over the window: the farthest forward the measured foot gets
+// (BC frame) and how far beta turns in each commanded swing (max - min), averaged over swings.
+json swing_use(const WalkingTrace& tr, const Window& w) {
+  if (!w.reason.empty()) return {{"reason", w.reason}};
+  json legs = json::object();
+  for (std::size_t l = 0; l < tr.leg_names.size(); ++l) {
+    if (l >= tr.foot.size() || tr.foot[l].size() != tr.t.size() || l >= tr.stance.size() || tr.stance[l].size() != tr.t.size()) continue;
+    json e;
+    Stats x;
+    for (std::size_t k = w.first; k <= w.last; ++k) x.add(tr.foot[l][k].x());
+    e["foot_forward_reach_in"] = num(x.hi / kIn);
+    const std::string beta = tr.leg_names[l] + ".beta";
+    for (std::size_t j = 0; j < tr.joint_names.size(); ++j) {
+      if (tr.joint_names[j] != beta || tr.q[j].size() != tr.t.size()) continue;
+      // Whole swings only: one under way when the window opens or still going when it closes is left out.
+      Stats per_swing, now;
+      bool in_swing = !tr.stance[l][w.first], whole = false;
+      for (std::size_t k = w.first; k <= w.last; ++k) {
+        const bool swing = !tr.stance[l][k];
+        if (swing && !in_swing) whole = true, now = Stats{};
+        if (swing) now.add(tr.q[j][k]);
+        if (in_swing && !swing && whole && now.n > 1) per_swing.add(now.hi - now.lo);
+        in_swing = swing;
+      }
+      e["beta_range_per_swing_deg"] = per_swing.n > 0 ? num(per_swing.mean() * 180 / M_PI) : json(nullptr);
+      if (per_swing.n == 0) e["beta_reason"] = "no whole swing in the window";
+    }
+    legs[tr.leg_names[l]] = e;
+  }
+  return {{"legs", legs}};
+}
+
 json ratio(const char* key, double num_v, double den, const char* why) {
   json e = {{key, den > 0 ? num(num_v / den) : json(nullptr)}};
   if (!(den > 0)) e["reason"] = why;
@@ -360,6 +393,7 @@ json walking_metrics(const WalkingTrace& tr) {
   m["stability"] = stability(tr);
   m["contacts"] = contacts(tr);
   m["clearance"] = clearance(tr, w);
+  m["swing_use"] = swing_use(tr, w);
   json air = ratio("std_litres_per_s", tr.air_used_std_litres, tr.sim_seconds, "sim_seconds is not set");
   air["used_std_litres"] = num(tr.air_used_std_litres);
   m["air"] = air;

@@ -107,6 +107,13 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
       // The name stays the same whichever joint is worst, so studies can summarise it; the joint
       // is balance.actuator_capacity.worst_joint.
       out.push_back({"standing torque / capacity, worst joint", 100 * value_of(*c, {"worst_use"}), "%", ""});
+      // Per joint, for the studies that change one joint (front_beta_moment_arm).
+      if (per_joint && c->contains("joints"))
+        for (const auto& j : (*c)["joints"]) {
+          const std::string name = j["joint"].get<std::string>();
+          out.push_back({name + " standing torque / capacity", 100 * value_of(j, {"use"}), "%", ""});
+          out.push_back({name + " standing torque / capacity at the weakest angle", 100 * value_of(j, {"use_at_weakest"}), "%", ""});
+        }
     }
   }
   if (per_joint && m.contains("joints"))
@@ -130,6 +137,15 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
         out.push_back({fmt::format("min {} clearance in {}", label, phase), value_of(*c, {point, leaf}), "in", ""});
   if (const json* legs = at_path(m, {"clearance", "legs"}))
     for (const auto& [leg, e] : legs->items()) out.push_back({leg + " min CF joint clearance in swing", value_of(e, {"cf", "swing_min_in"}), "in", ""});
+  if (const json* legs = at_path(m, {"swing_use", "legs"}))
+    for (const auto& [leg, e] : legs->items()) {
+      out.push_back({leg + " foot forward reach", value_of(e, {"foot_forward_reach_in"}), "in", ""});
+      if (e.contains("beta_range_per_swing_deg")) {
+        record::Metric r{leg + " beta range per swing", value_of(e, {"beta_range_per_swing_deg"}), "deg", ""};
+        if (std::isnan(r.value)) r.why = text_of(at_path(e, {"beta_reason"}));
+        out.push_back(r);
+      }
+    }
   if (m.contains("contacts") && m["contacts"].contains("counts"))
     for (const auto& [part, n] : m["contacts"]["counts"].items()) out.push_back({"ground contacts of " + part, n.get<double>(), "", ""});
   // Standard litres: L at standard conditions (ANR, 20 degC and 100 kPa), said in the name.

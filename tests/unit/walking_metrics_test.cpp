@@ -1,6 +1,7 @@
 // Walking metrics on synthetic traces whose answers are known in closed form: a body at exactly
 // 7.32 in/s bouncing sinusoidally, joint errors of a known offset and sine, a fall at a known
 // time, NaN and short traces; and the chapter 7 figures written as real PNGs.
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <fmt/format.h>
 #include <png.h>
@@ -283,6 +284,42 @@ TEST(WalkingMetrics, ClearanceIsTheLowestHeightPerLegInSwingAndInStance) {
       found = true;
     }
   EXPECT_TRUE(found);
+}
+
+TEST(WalkingMetrics, ForwardReachAndBetaRangeOfWholeSwings) {
+  auto tr = synthetic(3.6);
+  // beta turns 0.2 rad in every swing: 0.1 rad at its first sample, 0.3 rad after. RM is in swing
+  // when the window opens (0.5 s, its swing runs 0 .. 0.6 s): that part swing, 0 rad of range,
+  // must not count.
+  for (const char* leg : {"RF", "RM"}) {
+    const auto l = static_cast<std::size_t>(std::string(leg) == "RF" ? 0 : 1);
+    const auto j = static_cast<std::size_t>(std::find(tr.joint_names.begin(), tr.joint_names.end(), std::string(leg) + ".beta") - tr.joint_names.begin());
+    for (std::size_t k = 0; k < tr.t.size(); ++k) {
+      const bool swing = !tr.stance[l][k], starts = swing && (k == 0 || tr.stance[l][k - 1]);
+      tr.q[j][k] = !swing ? -1.0 : starts ? 0.1 : 0.3;
+    }
+  }
+  ASSERT_EQ(tr.stance[1][50], 0) << "RM in swing at 0.5 s";
+  const auto m = walking_metrics(tr)["swing_use"]["legs"];
+  EXPECT_NEAR(m["RF"]["beta_range_per_swing_deg"].get<double>(), 0.2 * kDeg, 1e-9);
+  EXPECT_NEAR(m["RM"]["beta_range_per_swing_deg"].get<double>(), 0.2 * kDeg, 1e-9);
+  // The foot's x runs 0.1 + 0.05 cos(wt) (RF measured 1 mm ahead): its farthest forward point.
+  EXPECT_NEAR(m["RF"]["foot_forward_reach_in"].get<double>(), 0.151 / kIn, 1e-6);
+  EXPECT_NEAR(m["RM"]["foot_forward_reach_in"].get<double>(), 0.15 / kIn, 1e-6);
+  auto full = walking_metrics(tr);
+  full["run"] = {{"mode", "ground"}, {"gait", "tripod"}};
+  int rows = 0;
+  for (const auto& r : walking_report_metrics(full)) {
+    if (r.name == "RF beta range per swing") {
+      EXPECT_NEAR(r.value, 0.2 * kDeg, 1e-9);
+      ++rows;
+    }
+    if (r.name == "RF foot forward reach") {
+      EXPECT_NEAR(r.value, 0.151 / kIn, 1e-6);
+      ++rows;
+    }
+  }
+  EXPECT_EQ(rows, 2);
 }
 
 TEST(WalkingMetrics, ClearanceHeightsAreForwardKinematicsAboveTheGround) {
