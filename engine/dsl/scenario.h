@@ -10,13 +10,14 @@
 #include "dsl/dynamics_config.h"
 #include "dsl/gait_config.h"
 #include "dsl/ik_config.h"
+#include "dsl/pose_config.h"
 #include "dsl/render_config.h"
 #include "dsl/resolve.h"
 #include "dsl/robot_config.h"
 
 namespace blaberus::dsl {
 
-enum class TaskKind { Workspace, IkGrid, IkTrain, IkValidation, ActuatorTestRig, MuscleForceMap, JointStep, Gait, Walking, TensioningReflex };
+enum class TaskKind { Workspace, IkGrid, IkTrain, IkValidation, ActuatorTestRig, MuscleForceMap, JointStep, Gait, Walking, TensioningReflex, Pose };
 template <>
 struct EnumNames<TaskKind> {
   static constexpr std::array names{std::pair{TaskKind::Workspace, "workspace"}, std::pair{TaskKind::IkGrid, "ik_grid"},
@@ -24,7 +25,7 @@ struct EnumNames<TaskKind> {
                                     std::pair{TaskKind::ActuatorTestRig, "actuator_test_rig"},
                                     std::pair{TaskKind::MuscleForceMap, "muscle_force_map"}, std::pair{TaskKind::JointStep, "joint_step"},
                                     std::pair{TaskKind::Gait, "gait"}, std::pair{TaskKind::Walking, "walking"},
-                                    std::pair{TaskKind::TensioningReflex, "tensioning_reflex"}};
+                                    std::pair{TaskKind::TensioningReflex, "tensioning_reflex"}, std::pair{TaskKind::Pose, "pose"}};
 };
 
 enum class BackendKind { Kinematic, Bullet, Hardware };
@@ -125,6 +126,7 @@ struct Scenario {
   DynamicsConfig dynamics;
   WalkingConfig walking;
   TensioningReflexConfig tensioning_reflex;
+  PoseConfig pose;  // task pose
   OutputConfig output;
   std::optional<RenderConfig> render;
   template <class A>
@@ -132,7 +134,7 @@ struct Scenario {
     a.field("schema_version", schema_version, "scenario language version this file is written for", {.required = true, .min = "1", .max = "1"});
     a.field("name", name, "scenario name (run folders are named after it); default: the file name");
     a.field("description", description, "what the scenario is for");
-    a.field("task", task, "what the scenario does: workspace | ik_grid | ik_train | ik_validation | actuator_test_rig | muscle_force_map | joint_step | gait | walking | tensioning_reflex", {.required = true});
+    a.field("task", task, "what the scenario does: workspace | ik_grid | ik_train | ik_validation | actuator_test_rig | muscle_force_map | joint_step | gait | walking | tensioning_reflex | pose", {.required = true});
     a.field("backend", backend, "where it runs: kinematic | bullet | hardware");
     a.field("seed", seed, "random seed; the same seed gives the same numbers");
     a.field("robot", robot, "the robot: a robot file (robots/robot5.yaml) or its contents", {.required = true});
@@ -150,6 +152,7 @@ struct Scenario {
     a.field("dynamics", dynamics, "the Bullet plant: physics step, contacts, feet, terrain, ground model, sensors, divergence guard");
     a.field("walking", walking, "settings of the walking task (mode air | supported | ground | standing, duration, initial state)");
     a.field("tensioning_reflex", tensioning_reflex, "settings of the tensioning_reflex task (air walking without and with the reflex)");
+    a.field("pose", pose, "task pose: the joint angles to evaluate and draw, as a pose file writes them (legs: leg or leg type -> joint -> angle)");
     a.field("output", output, "what the run writes");
     a.field("render", render, "snapshots of the run under snapshots/ (OSMesa): {at: [0.6 s], views: [side, iso]} or {every: 50 ms}");
     a.ignore("params");

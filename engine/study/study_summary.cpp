@@ -111,13 +111,19 @@ void write_contact_sheet(const StudyPlan& plan, const StudyLayout& layout, const
     std::error_code ec;
     if (!fs::is_directory(snaps, ec)) continue;
     std::vector<fs::path> pngs;
-    for (const auto& e : fs::directory_iterator(snaps, ec))
-      if (e.path().extension() == ".png") pngs.push_back(e.path());
+    for (const auto& e : fs::directory_iterator(snaps, ec))  // frames, not the run's own sheets
+      if (e.path().extension() == ".png" && e.path().filename().string().rfind("contact_sheet", 0) != 0) pngs.push_back(e.path());
     if (pngs.empty()) continue;
     std::sort(pngs.begin(), pngs.end());
     cells.push_back(render::fit_into(render::read_png(pngs.front()), 320, 240));
+    // One line under a 320 px cell: a path shows its file name, and the line stops at what fits.
     std::string caption = fmt::format("{}:", r.v->index);
-    for (const auto& s : r.v->settings) caption += " " + s.value;
+    for (const auto& s : r.v->settings) {
+      const auto slash = s.value.find_last_of('/');
+      caption += " " + (slash == std::string::npos ? s.value : s.value.substr(slash + 1));
+    }
+    constexpr std::size_t kCaptionChars = 44;
+    if (caption.size() > kCaptionChars) caption = caption.substr(0, kCaptionChars - 3) + "...";
     captions.push_back(caption);
   }
   if (cells.empty()) return;

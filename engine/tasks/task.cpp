@@ -12,7 +12,7 @@ namespace {
 
 RomRequest no_rom(const dsl::Scenario&) { return {}; }
 
-const std::array<TaskEntry, 10> kTasks{{
+const std::array<TaskEntry, 11> kTasks{{
     {dsl::TaskKind::Workspace, [](const dsl::Scenario& s) { return RomRequest{s.workspace.rom, "workspace.rom"}; }, validate_workspace, run_workspace},
     {dsl::TaskKind::IkGrid, [](const dsl::Scenario& s) { return RomRequest{s.ik_grid.rom, "ik_grid.rom"}; }, validate_ik_grid, run_ik_grid},
     {dsl::TaskKind::IkTrain, [](const dsl::Scenario& s) { return RomRequest{s.ik_train.rom, "ik_train.rom"}; }, validate_ik_train, run_ik_train},
@@ -25,6 +25,7 @@ const std::array<TaskEntry, 10> kTasks{{
     {dsl::TaskKind::Walking, [](const dsl::Scenario& s) { return RomRequest{s.gait.rom, "gait.rom"}; }, validate_walking, run_walking},
     {dsl::TaskKind::TensioningReflex, [](const dsl::Scenario& s) { return RomRequest{s.gait.rom, "gait.rom"}; }, validate_tensioning_reflex,
      run_tensioning_reflex},
+    {dsl::TaskKind::Pose, no_rom, validate_pose, run_pose},
 }};
 
 }  // namespace

@@ -51,6 +51,8 @@ void fail_if_not_finished(const seam::RunResult& result, const TaskContext& ctx)
 
 // The tasks' own functions, named in the table.
 
+bool run_pose(TaskContext& ctx);
+void validate_pose(const dsl::LoadedScenario& loaded, const model::Model& model);
 bool run_workspace(TaskContext& ctx);
 void validate_workspace(const dsl::LoadedScenario& loaded, const model::Model& model);
 bool run_ik_grid(TaskContext& ctx);
