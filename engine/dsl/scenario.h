@@ -79,16 +79,39 @@ struct WorkspaceTaskConfig {
   }
 };
 
+// A walking run's joint angles against an animal's walking range (seed 9.5, table 13): per joint
+// the range the run swept, how far short of the animal's it stays, and a figure per joint.
+struct AnimalComparisonConfig {
+  std::string rom = "animal";              // ROM set of the robot file: the animal's range
+  std::string reference_rom = "desired";   // ROM set drawn beside it: the robot's reference range
+  std::string convention = "engine";       // the figures' and the table's angles (model/angle_convention.h)
+  std::vector<std::string> legs{"RF", "RM", "RR"};
+  Angle tolerance = degrees(1);            // a joint is short when an end misses by more than this
+  std::string animal_csv;                  // digitised animal histories (analysis/animal_history_csv.h); empty: none
+  template <class A>
+  void visit(A& a) {
+    a.field("rom", rom, "ROM set of the robot file holding the animal's walking range (Robot V: animal, table 13)");
+    a.field("reference_rom", reference_rom, "ROM set drawn beside it as the robot's reference (Robot V: desired, table 13's desired ROM)");
+    a.field("convention", convention, "angle convention of the figures and animal_range.csv: engine (Robot V's, table 13's) | cockroach (equation 46) | appendix | yobotics");
+    a.field("legs", legs, "legs compared (the seed's figures 95-107: RF, RM, RR)");
+    a.field("tolerance", tolerance, "a joint counts as short of the animal range when either end misses it by more than this", {.min = "0 deg", .max = "90 deg"});
+    a.field("animal_csv", animal_csv, "digitised animal joint angles drawn against the robot's: CSV of t_s, then <LEG>.<joint> columns in degrees, cockroach convention; relative to the file that names it");
+  }
+};
+
 struct OutputConfig {
   std::vector<FigureFormat> figure_formats{FigureFormat::Png, FigureFormat::Svg};
   SignalFormat signals = SignalFormat::Csv;
   std::vector<std::string> joint_angle_conventions;  // checked by the walking task (model/angle_convention.h)
+  std::optional<AnimalComparisonConfig> animal_comparison;
   template <class A>
   void visit(A& a) {
     a.field("figure_formats", figure_formats, "figure files to write: png | svg | pdf");
     a.field("signals", signals, "signal log format: csv | hdf5");
     a.field("joint_angle_conventions", joint_angle_conventions,
             "walking runs also write joint_angles_<convention>.csv (every joint's angle and target in degrees) in each: engine | appendix | yobotics | cockroach");
+    a.field("animal_comparison", animal_comparison,
+            "walking runs compare their joint angles with an animal's walking range (seed 9.5): animal_range.csv, figures/animal_range_*.png and report rows");
   }
 };
 

@@ -5,11 +5,13 @@
 
 #include <cmath>
 #include <ctime>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "analysis/standing_balance.h"
 #include "analysis/clearance.h"
 #include "analysis/walking_metrics.h"
+#include "tasks/animal_comparison.h"
 #include "tasks/joint_angle_export.h"
 #include "analysis/walking_report.h"
 #include "assemble/controller_run.h"
@@ -53,6 +55,7 @@ void validate_walking(const dsl::LoadedScenario& loaded, const model::Model& mod
   for (const auto& l : model.legs) legs.push_back(l.name);
   assemble::check_ik_config(loaded, model, legs, diags);
   if (!diags.empty()) throw InputError(std::move(diags));
+  validate_animal_comparison(loaded, model);
   (void)assemble::plan_gait(loaded, model);
   (void)assemble::initial_pose(loaded, model);
   backend.validate(loaded, model);
@@ -106,7 +109,17 @@ bool run_walking(TaskContext& ctx) {
     metrics["standing_balance"] = analysis::standing_balance(tr, attachments, is, model.body_length);
     tables.push_back(analysis::standing_balance_table(metrics["standing_balance"]));
   }
+  // Seed 9.5: the joints against the animal's walking range, over the metrics window.
+  std::optional<AnimalComparison> animal;
+  if (s.output.animal_comparison && !tr.t.empty()) {
+    const bool windowed = metrics.contains("window") && metrics["window"].value("start_s", nlohmann::json()).is_number();
+    const double t0 = windowed ? metrics["window"]["start_s"].get<double>() : s.walking.settle.si;
+    const double t1 = windowed ? metrics["window"]["end_s"].get<double>() : tr.t.back();
+    animal = write_animal_comparison(loaded, model, tr, t0, t1, ctx.run.dir(), ctx.run.figures_dir(), figure_formats(s.output));
+    metrics["animal_range"] = animal->json;
+  }
   auto report_metrics = analysis::walking_report_metrics(metrics);
+  if (animal) report_metrics.insert(report_metrics.end(), animal->metrics.begin(), animal->metrics.end());
   ctx.run.write_metrics(report_metrics);
   write_file_atomic(ctx.run.file("walking_metrics.json"), metrics.dump(2) + "\n");
   rig.write_files(ctx.run);
@@ -132,6 +145,11 @@ bool run_walking(TaskContext& ctx) {
   rep.metrics = analysis::walking_report_metrics(metrics, false);
   rep.tables = {analysis::walking_joint_error_table(metrics)};
   rep.tables.insert(rep.tables.end(), tables.begin(), tables.end());
+  if (animal) {
+    rep.metrics.insert(rep.metrics.end(), animal->metrics.begin(), animal->metrics.end());
+    rep.tables.push_back(animal->table);
+    figures.insert(figures.end(), animal->figures.begin(), animal->figures.end());
+  }
   rep.figures = figures;
   ctx.run.write_report(rep);
   fail_if_not_finished(result, ctx);
