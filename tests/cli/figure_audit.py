@@ -28,7 +28,8 @@ SETS = {
     "actuator_test_rig": ["actuator_test_rig.duration=0.5s"],
     "air_walking_cruse": WALK, "air_walking_tripod": WALK, "ground_walking_cruse": WALK,
     "ground_walking_tripod": WALK, "single_leg_air": WALK, "standing": WALK, "step_obstacle": WALK,
-    "supported_walking": WALK, "seed_air_walking_cruse": WALK, "seed_air_walking_tripod": WALK,
+    # With the animal comparison (seed 9.5) on, so its figures are audited too.
+    "supported_walking": WALK + ["output.animal_comparison={}"], "seed_air_walking_cruse": WALK, "seed_air_walking_tripod": WALK,
     "seed_ground_walking_cruse": WALK, "seed_ground_walking_tripod": WALK,
     "tensioning_reflex": ["walking.duration=1.2s", "tensioning_reflex.collapse_scales=[1]", "render.at=[]"],
     "gait_cruse": ["gait.duration=3s"], "gait_speed_change": [], "gait_tripod": ["gait.duration=2.4s"],

@@ -114,6 +114,10 @@ const std::vector<BadCase> kCases = {
   {"force_map_bad_header.yaml",      2, {"expected the header 'pressure_kPa,length_mm,force_N'"}, "csv/bad_header.csv"},
   {"force_map_bad_number.yaml",      5, {"'26x7' is not a number"}, "csv/bad_number.csv"},
   {"force_map_negative_force.yaml",  3, {"negative force"}, "csv/negative_force.csv"},
+  {"animal_comparison_unknown_rom.yaml", 6, {"'output.animal_comparison.rom'", "no ROM set 'animl'", "animal, before_tuning"}},
+  {"animal_csv_missing.yaml",        6, {"'output.animal_comparison.animal_csv'", "no_such_animal.csv' not found"}},
+  {"animal_csv_ragged.yaml",         4, {"2 cells where the header has 3"}, "csv/animal_ragged.csv"},
+  {"animal_csv_unknown_joint.yaml",  2, {"column 'RM.gamma' names no joint of the robot"}, "csv/animal_unknown_joint.csv"},
 };
 // clang-format on
 
