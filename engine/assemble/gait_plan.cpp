@@ -18,6 +18,13 @@ GaitPlan plan_gait(const dsl::LoadedScenario& loaded, const model::Model& model)
       throw InputError(dsl::source_of(loaded, key), key,
                        fmt::format("leg {}: the AEP must lie ahead of the PEP and zmax at or above the ground", leg.name),
                        "stance runs from aep back to pep");
+    // A standing run holds its pose and never follows the paths (a robot with another
+    // workspace, such as robots/cockroach.yaml, stands without paths of its own).
+    if (loaded.scenario.walking.mode == dsl::WalkingMode::Standing) {
+      plan.paths.push_back(path);
+      plan.pep_ranges.push_back({path.pep, path.pep});
+      continue;
+    }
     const gait::WorkspaceCheck ws(leg, g.workspace_margin.si);
     gait::check_points(ws, gait::cycle_points(path, 24), "nominal cycle", plan.report);
     gait::PepRange range{path.pep, path.pep};
