@@ -1,15 +1,35 @@
 #include "assemble/controller_setup.h"
 
+#include <map>
+
 #include "assemble/ik_setup.h"
+#include "assemble/initial_pose.h"
+#include "common/errors.h"
 #include "control/joint_control.h"
 #include "model/pose.h"
 
 namespace blaberus::assemble {
 
 std::vector<double> initial_pose(const dsl::LoadedScenario& loaded, const model::Model& model) {
-  const std::string& file = loaded.scenario.walking.initial.pose;
-  if (file.empty()) return {};
-  return model::load_pose(model, dsl::path_from_key(loaded, "walking.initial.pose", file)).joint_vector();
+  const auto& init = loaded.scenario.walking.initial;
+  const std::string& file = init.pose;
+  if (file.empty()) {
+    if (!init.offsets.empty())
+      throw InputError(dsl::source_of(loaded, "walking.initial.offsets"), "walking.initial.offsets", "offsets are added to a pose file",
+                       "name one: initial: {pose: poses/standing.yaml}");
+    return {};
+  }
+  std::vector<double> q = model::load_pose(model, dsl::path_from_key(loaded, "walking.initial.pose", file)).joint_vector();
+  if (init.offsets.empty()) return q;
+  std::map<std::string, double> offsets;
+  for (const auto& [joint, angle] : init.offsets) offsets[joint] = angle.si;
+  OffsetProblem problem;
+  q = offset_pose(model, std::move(q), offsets, &problem);
+  if (!problem.message.empty()) {
+    const std::string key = "walking.initial.offsets." + problem.joint;
+    throw InputError(dsl::source_of(loaded, key), key, problem.message, "a smaller offset, another pose or a wider ROM set (gait.rom)");
+  }
+  return q;
 }
 
 control::WalkingControllerSetup walking_controller_setup(const dsl::LoadedScenario& loaded, const model::Model& model, const GaitPlan& plan,

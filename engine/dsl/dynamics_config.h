@@ -3,6 +3,7 @@
 // physics step and Bullet's settings, feet and segment contact shapes, the divergence guard,
 // the run mode (air, supported, ground, standing) and the initial state.
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -124,6 +125,9 @@ struct InitialConfig {
   Length drop = inches(0.25);
   PrechargeKind precharge = PrechargeKind::InverseStatics;
   Pressure pressure = psi(20);      // gauge: uniform pressure, or the co-contraction base of the inverse statics
+  // Joint name -> angle added to the pose on every leg with that joint; positive turns the foot
+  // away from the body's centre (assemble/initial_pose.h). The seed's gamma rotation test (9.5.3).
+  std::map<std::string, Angle> offsets;
   template <class A>
   void visit(A& a) {
     a.field("pose", pose, "pose file of the initial joint angles; default: the gait's first foot targets through IK");
@@ -131,6 +135,9 @@ struct InitialConfig {
     a.field("drop", drop, "the robot starts this far above the ground and drops (the seed's start)", {.min = "0 in", .max = "10 in"});
     a.field("precharge", precharge, "muscle pressures at the start: inverse_statics (hold the pose under gravity) | uniform | none");
     a.field("pressure", pressure, "gauge pressure of uniform precharge, and the co-contraction level of inverse_statics", {.min = "0 psi", .max = "150 psi"});
+    a.field("offsets", offsets,
+            "joint name -> angle added to `pose` (also the held pose) on every leg that has the joint; positive turns each foot away from "
+            "the body's centre, negative toward it (seed 9.5.3: gamma rotated outward / inward)");
   }
 };
 
