@@ -100,6 +100,14 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
     out.push_back({"robot centre of mass above the BC joints", (*b)["robot_com_body_in"][2].get<double>(), "in", "3.6875 (3.5.1)"});
     for (const auto& t : (*b)["tripod_stability_margins"])
       out.push_back({"static stability margin, tripod " + t["legs"].get<std::string>(), t["margin_in"].get<double>(), "in", ""});
+    // Seed 9.5.3 (figures 108-109): standing on six feet, the margin and the summed joint torque.
+    out.push_back({"static stability margin, six feet at the start pose", value_of(*b, {"support_margin_in"}), "in", ""});
+    out.push_back({"total |joint torque| standing, inverse statics at the start pose", value_of(*b, {"standing_torque_total_abs_Nm"}), "N*m",
+                   "rises as gamma turns outward (fig. 109)"});
+    record::Metric sim_torque{"total |joint torque| standing, simulation mean after settle",
+                              value_of(m, {"joint_torque", "simulation_mean_total_abs_Nm"}), "N*m", ""};
+    if (std::isnan(sim_torque.value)) sim_torque.why = "no logged sample after walking.settle";
+    out.push_back(sim_torque);
     // Seed 10.4: the actuators' strength, standing.
     if (const json* c = at_path(*b, {"actuator_capacity"})) {
       out.push_back({"joints short of torque standing, at the start pose", value_of(*c, {"short_at_pose"}), "", ""});

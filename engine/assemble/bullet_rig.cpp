@@ -96,6 +96,12 @@ void BulletRig::set_signals(record::SignalRegistry& registry) const {
   if (const auto* ps = bullet->pneumatic_state())
     for (std::size_t l = 0; l < line_p_.size(); ++l) registry.set(line_p_[l], ps->lines[l].pressure - pneumatics->atmosphere);
   registry.set(air_, sim::standard_litres(bullet->air_used_kg()));
+  if (bullet->clock().seconds(bullet->now()) >= settle) {
+    double total = 0;
+    for (const double t : bullet->joint_torques()) total += std::abs(t);
+    torque_abs_sum_ += total;
+    ++torque_samples_;
+  }
 }
 
 double BulletRig::air_used_std_litres() const { return sim::standard_litres(bullet->air_used_kg()); }
@@ -109,6 +115,11 @@ void BulletRig::add_metrics(nlohmann::json& metrics) const {
   metrics["precharge"] = pre;
   metrics["terrain"] = terrain.describe();
   metrics["balance"] = balance;
+  // Seed 9.5.3 (figure 109): the settled robot's joint torques summed, against the inverse statics'.
+  nlohmann::json jt = {{"what", "sum over the joints of |applied joint torque| (muscles minus joint friction), mean over the logged samples after settle"},
+                       {"samples", torque_samples_}};
+  jt["simulation_mean_total_abs_Nm"] = torque_samples_ > 0 ? nlohmann::json(torque_abs_sum_ / static_cast<double>(torque_samples_)) : nlohmann::json(nullptr);
+  metrics["joint_torque"] = jt;
 }
 
 
@@ -154,6 +165,7 @@ std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, co
       sim::Terrain::from_config(d.terrain, dsl::path_from_key(loaded, "dynamics.terrain.file", ".").parent_path(), dsl::source_of(loaded, "dynamics.terrain")));
   BulletRig* r = rig.get();
   r->mode = s.walking.mode;
+  r->settle = s.walking.settle.si;
   sim::BulletPlantOptions o;
   o.world = bullet_world_options(d);
   o.mode = body_mode(s.walking.mode);
@@ -227,7 +239,15 @@ nlohmann::json start_balance(const model::Model& model, const sim::RobotDynamics
   nlohmann::json margins = nlohmann::json::array();
   for (const auto& m : sim::tripod_margins(model, rd, q0)) margins.push_back({{"legs", m.legs}, {"margin_in", m.margin / kIn}});
   b["tripod_stability_margins"] = margins;
+  // Standing on all six feet: the margin of the centre of mass over their polygon (seed 9.5.3:
+  // gamma turned inward moves the feet in and "reduces the stability").
+  std::vector<Eigen::Vector2d> support;
+  for (const auto& f : feet) support.push_back(f.head<2>());
+  b["support_margin_in"] = sim::support_margin(support, com.head<2>()) / kIn;
   const auto standing = sim::static_load(model, rd, q0, std::vector<char>(model.legs.size(), 1), 1.0, gravity);
+  double total = 0;
+  for (const double t : standing.torque) total += std::abs(t);
+  b["standing_torque_total_abs_Nm"] = total;  // seed figure 109's total joint torque, by the inverse statics
   nlohmann::json is = {{"foot_force_N", standing.foot_force}, {"feet_body_m", nlohmann::json::array()}};
   for (const auto& f : feet) is["feet_body_m"].push_back({f.x(), f.y(), f.z()});
   b["inverse_statics"] = is;

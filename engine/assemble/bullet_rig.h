@@ -35,6 +35,7 @@ class BulletRig final : public PlantRig {
   // The start pose's balance (place_rig): the robot's centre of mass, both tripods' stability
   // margins and the inverse statics of standing, body frame; metrics["balance"] and dynamics.json.
   nlohmann::json balance = nlohmann::json::object();
+  double settle = 0;  // [s] walking.settle: the torque mean below starts here
 
   BulletRig(sim::RobotDynamics d, const pneumatics::PneumaticModel* pm, sim::Terrain t);
 
@@ -55,6 +56,11 @@ class BulletRig final : public PlantRig {
   std::vector<record::SignalId> line_p_, contact_, load_, q_true_, qdot_true_;
   std::array<record::SignalId, 6> body_;
   record::SignalId air_;
+  // Sum over the joints of |the torque the plant applied| at each logged sample after `settle`
+  // (seed 9.5.3: the joint torques of the settled standing robot, summed), and the sample count.
+  // Accumulated in set_signals, the one call per logged sample.
+  mutable double torque_abs_sum_ = 0;
+  mutable long torque_samples_ = 0;
 };
 
 // The Bullet world's options a run of these dynamics uses (solver, damping, feet, the seed's
