@@ -214,9 +214,12 @@ StudyPlan load_study(const fs::path& file, const StudyTweaks& tweaks) {
   if (!fs::is_regular_file(plan.base)) bad(base.loc, "study.base", "no scenario file '" + plan.base.string() + "'");
   if (is_study_file(plan.base)) bad(base.loc, "study.base", "the base is itself a study", "a study varies one scenario");
 
-  // A `robot:` value names a robot file: resolved from the study file, as its own keys are.
+  // A `robot:` value names a robot file, a `walking.initial.pose` value a pose file: resolved from
+  // the study file, as its own keys are (a variant's `--set` has no file to be relative to, so
+  // it would otherwise resolve from the base scenario).
   auto settle_paths = [&](Setting& s) {
-    if (s.key == "robot" && !s.value.empty() && s.value.front() != '{') s.value = fs::absolute(file.parent_path() / s.value).lexically_normal().string();
+    const bool file_key = s.key == "robot" || s.key == "walking.initial.pose";
+    if (file_key && !s.value.empty() && s.value.front() != '{') s.value = fs::absolute(file.parent_path() / s.value).lexically_normal().string();
   };
   if (const Node* set = st.find("set")) {
     if (!set->is_map()) bad(set->loc, "study.set", "set is a map of key path: value, applied to every variant");
