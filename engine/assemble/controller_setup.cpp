@@ -27,7 +27,12 @@ std::vector<double> initial_pose(const dsl::LoadedScenario& loaded, const model:
   q = offset_pose(model, std::move(q), offsets, &problem);
   if (!problem.message.empty()) {
     const std::string key = "walking.initial.offsets." + problem.joint;
-    throw InputError(dsl::source_of(loaded, key), key, problem.message, "a smaller offset, another pose or a wider ROM set (gait.rom)");
+    bool named = false;  // the joint exists: the angle or the pose is the problem, not the name
+    for (const auto& leg : model.legs) named = named || leg.joint_index(problem.joint) >= 0;
+    std::string joints;
+    for (const auto& j : model.legs.front().joints) joints += (joints.empty() ? "" : ", ") + j;
+    throw InputError(dsl::source_of(loaded, key), key, problem.message,
+                     named ? "a smaller offset, another pose or a wider ROM set (gait.rom)" : "joints of the front legs: " + joints);
   }
   return q;
 }

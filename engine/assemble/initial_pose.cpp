@@ -10,18 +10,17 @@
 namespace blaberus::assemble {
 
 int outward_sign(const model::LegModel& leg, std::span<const double> leg_q, int joint) {
-  // The sign of d|foot_xy - 0| / dq by a central difference: a small turn either way.
+  // The sign of d|x_foot| / dq (body frame) by a central difference: a small turn either way.
   constexpr double h = 1e-5;
-  auto distance = [&](double dq) {
+  auto foot_x = [&](double dq) {
     std::vector<double> q(leg_q.begin(), leg_q.end());
     q[static_cast<std::size_t>(joint)] += dq;
-    const Eigen::Vector3d p = leg.attachment + kinematics::foot_position(leg, q);
-    return std::hypot(p.x(), p.y());
+    return leg.attachment.x() + kinematics::foot_position(leg, q).x();
   };
-  const double slope = (distance(h) - distance(-h)) / (2 * h);  // [m/rad]
-  // Below 1 mm per radian the foot goes round the origin: no direction is outward.
-  if (std::abs(slope) < 1e-3) return 0;
-  return slope > 0 ? 1 : -1;
+  const double x0 = foot_x(0), slope = (foot_x(h) - foot_x(-h)) / (2 * h);  // [m], [m/rad]
+  // Within 1 mm of the middle, or under 1 mm per radian along x, no direction is outward.
+  if (std::abs(x0) < 1e-3 || std::abs(slope) < 1e-3) return 0;
+  return (slope > 0) == (x0 > 0) ? 1 : -1;
 }
 
 std::vector<double> offset_pose(const model::Model& model, std::vector<double> q, const std::map<std::string, double>& offsets,
@@ -41,8 +40,8 @@ std::vector<double> offset_pose(const model::Model& model, std::vector<double> q
       const std::span<const double> lq(q.data() + first, static_cast<std::size_t>(leg.dof()));
       const int sign = outward_sign(leg, lq, j);
       if (sign == 0) {
-        fail(name, fmt::format("leg {}: turning {} does not move the foot toward or away from the body's centre at this pose, so "
-                               "the offset's sign means nothing there", leg.name, name));
+        fail(name, fmt::format("leg {}: at this pose turning {} moves the foot neither away from nor toward the body's middle "
+                               "(x = 0), so the offset's sign means nothing there", leg.name, name));
         return q;
       }
       double& a = out[first + static_cast<std::size_t>(j)];

@@ -125,8 +125,8 @@ struct InitialConfig {
   Length drop = inches(0.25);
   PrechargeKind precharge = PrechargeKind::InverseStatics;
   Pressure pressure = psi(20);      // gauge: uniform pressure, or the co-contraction base of the inverse statics
-  // Joint name -> angle added to the pose on every leg with that joint; positive turns the foot
-  // away from the body's centre (assemble/initial_pose.h). The seed's gamma rotation test (9.5.3).
+  // Joint name -> angle added to the pose on every leg with that joint; positive moves the foot
+  // away from the body's middle along x (assemble/initial_pose.h). The seed's gamma rotation test (9.5.3).
   std::map<std::string, Angle> offsets;
   template <class A>
   void visit(A& a) {
@@ -136,8 +136,8 @@ struct InitialConfig {
     a.field("precharge", precharge, "muscle pressures at the start: inverse_statics (hold the pose under gravity) | uniform | none");
     a.field("pressure", pressure, "gauge pressure of uniform precharge, and the co-contraction level of inverse_statics", {.min = "0 psi", .max = "150 psi"});
     a.field("offsets", offsets,
-            "joint name -> angle added to `pose` (also the held pose) on every leg that has the joint; positive turns each foot away from "
-            "the body's centre, negative toward it (seed 9.5.3: gamma rotated outward / inward)");
+            "joint name -> angle added to `pose` (also the held pose) on every leg that has the joint; positive moves each foot away from "
+            "the body's middle (x = 0) along the body, negative toward it (seed 9.5.3: gamma rotated outward / inward)");
   }
 };
 
