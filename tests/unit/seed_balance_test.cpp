@@ -76,5 +76,22 @@ TEST(StaticBalance, SupportMarginIsTheSignedDistanceToTheHullsNearestEdge) {
   EXPECT_LT(sim::support_margin({{0, 0}, {1, 0}}, V(0.5, 0)), 0.0);
 }
 
+TEST(StaticBalance, SupportMarginOfSixFeetByHand) {
+  using V = Eigen::Vector2d;
+  // A hexapod's six feet: (10, 5), (0, 8), (-10, 5) on the left, mirrored on the right.
+  const std::vector<V> six{{10, 5}, {0, 8}, {-10, 5}, {-10, -5}, {0, -8}, {10, -5}};
+  // (-6, 0): 4 from the rear edge x = -10; the rear-left edge through (0, 8) and (-10, 5) has the
+  // normal (3, -10) / sqrt(109) and lies (3 * -6 - 10 * (0 - 8)) / sqrt(109) = 5.94 away.
+  EXPECT_NEAR(sim::support_margin(six, V(-6, 0)), 4.0, 1e-12);
+  // (-6, 5): that edge is now the nearest, (3 * -6 - 10 * (5 - 8)) / sqrt(109) = 12 / sqrt(109) = 1.149.
+  EXPECT_NEAR(sim::support_margin(six, V(-6, 5)), 12 / std::sqrt(109.0), 1e-12);
+  // Middle feet on the line of the others (a rectangle 20 x 10): they add no edge.
+  const std::vector<V> rect{{10, 5}, {0, 5}, {-10, 5}, {-10, -5}, {0, -5}, {10, -5}};
+  EXPECT_NEAR(sim::support_margin(rect, V(0, 0)), 5.0, 1e-12);
+  EXPECT_NEAR(sim::support_margin(rect, V(-8, 1)), 2.0, 1e-12);
+  // Outside, beyond a corner: minus the distance to that corner, |(13, 9) - (10, 5)| = 5.
+  EXPECT_NEAR(sim::support_margin(rect, V(13, 9)), -5.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace blaberus
