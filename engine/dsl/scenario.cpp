@@ -60,12 +60,25 @@ nlohmann::json params_schema() {
   return s;
 }
 
-// `required` taken out everywhere below: what an overlay leaves out comes from its base.
+// A key an overlay writes as null removes its base's value (dsl/tree.h merge_into): allowed there.
+nlohmann::json or_null(nlohmann::json s) { return {{"anyOf", nlohmann::json::array({std::move(s), {{"type", "null"}}})}}; }
+
+// `required` taken out everywhere below: what an overlay leaves out comes from its base; and
+// every key may be null, to remove what the base set.
 nlohmann::json without_required(const nlohmann::json& s) {
   if (s.is_object()) {
     nlohmann::json out = nlohmann::json::object();
-    for (const auto& [k, v] : s.items())
-      if (k != "required") out[k] = without_required(v);
+    for (const auto& [k, v] : s.items()) {
+      if (k == "required") continue;
+      if (k == "properties" && v.is_object()) {
+        out[k] = nlohmann::json::object();
+        for (const auto& [name, sub] : v.items()) out[k][name] = or_null(without_required(sub));
+      } else if (k == "additionalProperties" && v.is_object()) {
+        out[k] = or_null(without_required(v));
+      } else {
+        out[k] = without_required(v);
+      }
+    }
     return out;
   }
   if (s.is_array()) {
