@@ -109,6 +109,8 @@ const std::vector<BadCase> kCases = {
   {"pneumatics_unknown_muscle_type.yaml", 11, {"'robot.pneumatics.joints.front.cf.flexor.muscles[0].type'", "unknown muscle type 'dmsp99'", "dmsp20"}},
   {"pneumatics_unknown_valve_model.yaml", 5, {"'pneumatics.valve_model'", "did you mean 'switching'?"}},
   {"joint_step_unknown_joint.yaml",  5, {"'joint_step.joint'", "no joint named 'RF.cff'"}},
+  {"initial_offset_unknown_joint.yaml", 5, {"'walking.initial.offsets.gama'", "no leg of Robot V has a joint 'gama'", "gamma, beta"}},
+  {"initial_offset_beyond_rom.yaml", 7, {"'walking.initial.offsets.gamma'", "RF.gamma would be -3.35 deg, outside its ROM"}},
   {"joint_gains_unknown_joint.yaml", 6, {"'joint_control.joint_gains.RM.gamma'", "no joint named 'RM.gamma'"}},
   {"force_map_missing_file.yaml",    5, {"'muscle_force_map.data'", "no_such_force_map.csv' not found"}},
   {"force_map_bad_header.yaml",      2, {"expected the header 'pressure_kPa,length_mm,force_N'"}, "csv/bad_header.csv"},
