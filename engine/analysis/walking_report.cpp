@@ -124,6 +124,11 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
         }
     }
   }
+  // Seed 10.4 in ground walking: the measured poses' static torque against the pairs' capacity.
+  if (const json* c = at_path(m, {"walking_capacity"}); c && c->contains("short")) {
+    out.push_back({"joints short of torque in ground walking", value_of(*c, {"short"}), "", ""});
+    out.push_back({"walking torque / capacity, worst joint", 100 * value_of(*c, {"worst_use"}), "%", ""});
+  }
   if (per_joint && m.contains("joints"))
     for (const auto& [name, j] : m["joints"].items()) {
       for (const auto& [label, leaf] : {std::pair{" mean |error|", "mean_abs_deg"}, std::pair{" max |error|", "max_abs_deg"}}) {

@@ -20,6 +20,10 @@
 #include "seam/interfaces.h"
 #include "seam/plant.h"
 
+namespace blaberus::sim {
+struct RobotDynamics;
+}
+
 namespace blaberus::assemble {
 
 // What a backend's plant will be, known before it is opened.
@@ -56,6 +60,9 @@ class PlantRig {
 
   // The plant's own part of walking_metrics.json and its own files in the run folder.
   virtual void add_metrics(nlohmann::json& /*metrics*/) const {}
+  // The rigid-body model and the muscles, for analyses of the finished run (null: none).
+  virtual const sim::RobotDynamics* robot_dynamics() const { return nullptr; }
+  virtual const pneumatics::PneumaticModel* pneumatic_model() const { return nullptr; }
   virtual void write_files(const record::RunFolder& /*run*/) const {}
 };
 

@@ -50,6 +50,8 @@ class BulletRig final : public PlantRig {
   double air_used_std_litres() const override;
   std::vector<seam::ContactEvent> contact_events() const override { return bullet->contact_events(); }
   void add_metrics(nlohmann::json& metrics) const override;
+  const sim::RobotDynamics* robot_dynamics() const override { return &dynamics; }
+  const pneumatics::PneumaticModel* pneumatic_model() const override { return pneumatics; }
   void write_files(const record::RunFolder& run) const override;
 
  private:

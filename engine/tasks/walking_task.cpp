@@ -21,6 +21,7 @@
 #include "tasks/figure_formats.h"
 #include "tasks/snapshots.h"
 #include "tasks/task.h"
+#include "tasks/walking_capacity.h"
 #include "tasks/walking_figures.h"
 
 namespace blaberus::tasks {
@@ -98,6 +99,9 @@ bool run_walking(TaskContext& ctx) {
                     {"ik_off_target", run.controller().ik_off_target()}, {"backend", std::string(dsl::enum_name(s.backend))},
                     {"mode", std::string(dsl::enum_name(s.walking.mode))}, {"gait", std::string(dsl::enum_name(s.gait.generator))}};
   rig.add_metrics(metrics);
+  // Seed 10.4 while walking on the ground (the standing check is balance.actuator_capacity).
+  if (s.walking.mode == dsl::WalkingMode::Ground && rig.robot_dynamics() && rig.pneumatic_model())
+    metrics["walking_capacity"] = walking_capacity(model, *rig.robot_dynamics(), *rig.pneumatic_model(), tr, s.dynamics.gravity.si);
   std::vector<record::Table> tables;
   if (s.walking.mode == dsl::WalkingMode::Standing && metrics.contains("balance") && metrics["balance"].contains("inverse_statics")) {
     analysis::StaticSupport is;

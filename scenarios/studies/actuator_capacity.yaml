@@ -15,5 +15,5 @@ study:
   vary:
     - {key: robot.pneumatics.moment_arm_scale, values: [0.75, 1, 1.25]}
   metrics: ["joints short of torque standing, at the start pose", "joints short of torque standing, at the weakest angle of their ROM",
-            "standing torque / capacity, worst joint", forward velocity, min body height, RF.beta mean |error|,
+            "standing torque / capacity, worst joint", joints short of torque in ground walking, "walking torque / capacity, worst joint", forward velocity, min body height, RF.beta mean |error|,
             air per second at standard conditions]
