@@ -26,4 +26,5 @@ study:
         - [0 deg, [-20 deg, 20 deg], [-20 deg, 20 deg]]
   metrics: [forward velocity, RF min CF joint clearance in swing, min CF joint clearance in swing, min coxa I end clearance in swing, min FT joint clearance in swing,
             ground contacts of femur, ground contacts of coxa_I, ground contacts of coxa_II, min body height, RF.beta mean |error|,
-            RF mean foot position error, body bounce peak-to-peak]
+            RF mean foot position error, body bounce peak-to-peak, RF foot forward reach, RF beta range per swing,
+            "total |joint torque| standing, inverse statics at the start pose"]
