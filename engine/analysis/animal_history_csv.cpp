@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "common/csv_cells.h"
 #include "common/errors.h"
 #include "common/text.h"
 
@@ -18,25 +19,6 @@ namespace {
 // Far more rows than any digitised video has frames; it bounds memory for a file that is not
 // what it seems.
 constexpr std::size_t kMaxRows = 1'000'000;
-
-struct Cell {
-  std::string text;  // trimmed
-  int column;        // 1-based column of the cell's first character
-};
-
-std::vector<Cell> cells_of(const std::string& line) {
-  std::vector<Cell> cells;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    const std::string raw = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const std::size_t lead = raw.find_first_not_of(" \t");
-    cells.push_back({trim(raw), static_cast<int>(start + (lead == std::string::npos ? 0 : lead)) + 1});
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return cells;
-}
 
 bool parse_number(const std::string& s, double& v) {
   const char* end = s.data() + s.size();
@@ -64,7 +46,7 @@ AnimalHistory read_animal_history_csv(const std::filesystem::path& file, const s
     if (raw.find('\0') != std::string::npos) fail(1, "the animal joint-angle file holds NUL bytes: not a CSV text file");
     const std::string line = trim(raw);
     if (line.empty() || line[0] == '#') continue;
-    const auto cells = cells_of(raw);
+    const auto cells = csv_cells(raw);
     if (columns.empty()) {
       if (cells[0].text != "t_s") fail(cells[0].column, fmt::format("the first column is '{}', not the time t_s", cells[0].text), header_hint);
       if (cells.size() < 2) fail(1, "the header names no joint", header_hint);

@@ -128,7 +128,7 @@ void BulletRig::write_files(const record::RunFolder& run) const {
   for (const auto& l : dynamics.links) {
     links.push_back({{"joint", l.name}, {"segment", l.segment}, {"mass_kg", l.mass}, {"com_m", {l.com.x(), l.com.y(), l.com.z()}},
                      {"principal_inertia_kg_m2", {l.inertia.x(), l.inertia.y(), l.inertia.z()}}, {"inertia_assumed", l.inertia_assumed}});
-    if ((l.tip - l.end).norm() > 0) links.back()["tarsus"] = {{"mass_kg", l.tarsus_mass}, {"foot_m", {l.tip.x(), l.tip.y(), l.tip.z()}}};
+    if (l.has_tarsus) links.back()["tarsus"] = {{"mass_kg", l.tarsus_mass}, {"foot_m", {l.tip.x(), l.tip.y(), l.tip.z()}}};
   }
   const auto& b = balance;
   nlohmann::json out{{"body_mass_kg", dynamics.body_mass},

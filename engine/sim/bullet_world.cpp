@@ -161,9 +161,8 @@ void BulletWorld::add_colliders() {
       c->addChildShape(btTransform(bt_rotation(R), bt(Vector3d(Lt * (from + 0.5 * seg - l.com)))), cap.get());
       impl_->shapes.push_back(std::move(cap));
     };
-    const bool tarsus = (l.tip - l.end).norm() > 1e-9;
-    capsule(l.pivot, l.end, carries_foot && !tarsus);
-    if (tarsus) capsule(l.end, l.tip, carries_foot);
+    capsule(l.pivot, l.end, carries_foot && !l.has_tarsus);
+    if (l.has_tarsus) capsule(l.end, l.tip, carries_foot);
     bool foot_here = false;
     for (std::size_t f = 0; f < rd_.feet.size(); ++f)
       if (rd_.feet[f].link == i && o_.feet_collide) {

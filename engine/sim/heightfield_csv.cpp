@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "common/csv_cells.h"
 #include "common/text.h"
 #include "dsl/units.h"
 #include "sim/terrain.h"
@@ -18,25 +19,6 @@ namespace {
 constexpr int kMaxSide = 4096;
 // Far beyond any terrain a robot walks, and small enough that Bullet's bounding boxes stay sane.
 constexpr double kMaxHeight = 1000.0;  // [m]
-
-struct Cell {
-  std::string text;  // trimmed
-  int column;        // 1-based column of the cell's first character
-};
-
-std::vector<Cell> split_cells(const std::string& line) {
-  std::vector<Cell> cells;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    const std::string raw = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const std::size_t lead = raw.find_first_not_of(" \t");
-    cells.push_back({trim(raw), static_cast<int>(start + (lead == std::string::npos ? 0 : lead)) + 1});
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return cells;
-}
 
 }  // namespace
 
@@ -75,7 +57,7 @@ Terrain::Grid read_heightfield_csv(const std::filesystem::path& file) {
       continue;
     }
     if (scale == 0) fail(1, "no unit line before the heights", unit_hint);
-    const auto cells = split_cells(raw);
+    const auto cells = csv_cells(raw);
     if (g.ny == 0) {
       g.nx = static_cast<int>(cells.size());
       first_row_line = line_no;

@@ -98,7 +98,10 @@ RobotDynamics robot_dynamics(const model::Model& model, const dsl::SourceMap* so
       l.end = pose.body_frame[static_cast<std::size_t>(end_point)];
       l.tip = l.end;
       // The tibia's link carries a tarsus rigidly: its segment ends where the tarsus starts.
-      if (j + 1 == leg.dof() && leg.has_tarsus()) l.end = frame_of(leg, q0, Segment::Tarsus).translation();
+      if (j + 1 == leg.dof() && leg.has_tarsus()) {
+        l.has_tarsus = true;
+        l.end = frame_of(leg, q0, Segment::Tarsus).translation();
+      }
       l.axis = joint_axis(leg, q0, j);
       l.lower = leg.rom[static_cast<std::size_t>(j)].min;
       l.upper = leg.rom[static_cast<std::size_t>(j)].max;

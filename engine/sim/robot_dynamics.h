@@ -26,7 +26,8 @@ struct LinkDynamics {
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();  // joint position [m]
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit joint axis
   Eigen::Vector3d end = Eigen::Vector3d::Zero();    // where the link's segment ends (next pivot, the foot or the tarsus) [m]
-  Eigen::Vector3d tip = Eigen::Vector3d::Zero();    // where the rigid body ends: the foot past a tarsus, else `end` [m]
+  bool has_tarsus = false;                          // the tibia's link carrying a tarsus, from `end` to `tip`
+  Eigen::Vector3d tip = Eigen::Vector3d::Zero();    // with a tarsus: the foot, where the rigid body ends [m]
   double tarsus_mass = 0;                           // [kg] of `mass`, a rod from `end` to `tip`
   double mass = 0;                                  // [kg]
   Eigen::Vector3d com = Eigen::Vector3d::Zero();    // [m]

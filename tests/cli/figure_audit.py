@@ -38,6 +38,7 @@ SETS = {
     "ik_train_front": TRAIN, "ik_train_middle": TRAIN, "ik_train_rear": TRAIN,
     "ik_validation": ["ik_validation.samples=48"],
     "joint_step": [], "muscle_force_map": [],
+    "forward_swing_pose": ["render.at=[]"],  # draws no plotted figure; run so a broken task shows
     "render_workspace_front": WS + ["render.at=[]"], "workspace_front": WS, "workspace_middle": WS,
     "workspace_rear": WS, "workspace_right_legs": WS,
 }

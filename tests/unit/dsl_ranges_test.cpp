@@ -22,13 +22,26 @@ std::string unit_of(const nlohmann::json& s) {
   return {};
 }
 
+// An overlay's key may be null (to remove its base's value): the schema wraps it as
+// anyOf [the key's schema, null], an overlay of an overlay twice. The bounds sit on one of the layers.
+bool has_range(const nlohmann::json& v) { return v.contains("x-range") && !v["x-range"][0].is_null() && !v["x-range"][1].is_null(); }
+
+const nlohmann::json& without_null(const nlohmann::json& s, bool& bounded) {
+  bounded = bounded || (s.is_object() && has_range(s));
+  if (s.is_object() && s.contains("anyOf") && s["anyOf"].size() == 2)
+    for (std::size_t i = 0; i < 2; ++i)
+      if (s["anyOf"][i] == nlohmann::json{{"type", "null"}}) return without_null(s["anyOf"][1 - i], bounded);
+  return s;
+}
+
 void unbounded(const nlohmann::json& s, const std::string& path, std::set<std::string>& out) {
   if (!s.is_object()) return;
   if (s.contains("properties"))
-    for (const auto& [k, v] : s["properties"].items()) {
+    for (const auto& [k, raw] : s["properties"].items()) {
+      bool bounded = false;
+      const nlohmann::json& v = without_null(raw, bounded);
       const std::string p = path.empty() ? k : path + "." + k;
       const std::string u = unit_of(v);
-      const bool bounded = v.contains("x-range") && !v["x-range"][0].is_null() && !v["x-range"][1].is_null();
       if (!u.empty() && u != "dimensionless number" && !bounded) out.insert(p + " (" + u + ")");
       unbounded(v, p, out);
     }

@@ -126,6 +126,8 @@ TEST(Tarsus, TibiaLinkCarriesTheTarsusMassAndTheBodyGivesItUp) {
   const auto& tibia0 = rd0.links[static_cast<std::size_t>(leg.first_joint + leg.dof() - 1)];
   EXPECT_NEAR(tibia.mass - tibia0.mass, tm, 1e-12);
   EXPECT_NEAR(tibia.tarsus_mass, tm, 1e-12);
+  EXPECT_TRUE(tibia.has_tarsus);
+  EXPECT_FALSE(tibia0.has_tarsus);
   // The segment still ends at the tibia's end; the body goes on to the foot.
   EXPECT_LT((tibia.end - tibia0.end).norm(), 1e-12);
   EXPECT_NEAR((tibia.tip - tibia.end).norm(), 2 * kIn, 1e-12);
