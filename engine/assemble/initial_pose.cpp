@@ -25,7 +25,7 @@ int outward_sign(const model::LegModel& leg, std::span<const double> leg_q, int 
 
 std::vector<double> offset_pose(const model::Model& model, std::vector<double> q, const std::map<std::string, double>& offsets,
                                 OffsetProblem* problem) {
-  constexpr double kDeg = std::numbers::pi / 180;
+  constexpr double kRadPerDeg = std::numbers::pi / 180;
   auto fail = [&](const std::string& joint, std::string msg) {
     if (problem) *problem = {joint, std::move(msg)};
   };
@@ -48,8 +48,8 @@ std::vector<double> offset_pose(const model::Model& model, std::vector<double> q
       a += sign * offset;
       const auto& rom = leg.rom[static_cast<std::size_t>(j)];
       if (a < rom.min - 1e-9 || a > rom.max + 1e-9) {
-        fail(name, fmt::format("{}.{} would be {:.2f} deg, outside its ROM {:.2f}..{:.2f} deg (set '{}')", leg.name, name, a / kDeg,
-                               rom.min / kDeg, rom.max / kDeg, model.rom_set));
+        fail(name, fmt::format("{}.{} would be {:.2f} deg, outside its ROM {:.2f}..{:.2f} deg (set '{}')", leg.name, name, a / kRadPerDeg,
+                               rom.min / kRadPerDeg, rom.max / kRadPerDeg, model.rom_set));
         return q;
       }
     }

@@ -37,6 +37,11 @@ std::vector<JointCapacity> torque_capacity(const PneumaticModel& pm, const std::
   for (int j = 0; j < pm.joint_count(); ++j) {
     auto& c = out[static_cast<std::size_t>(j)];
     std::tie(c.toward_positive, c.toward_negative) = both_ways(pm, j, supply_gauge, q);
+    if (rom_samples == 0) {  // the pose only
+      c.weakest_positive = c.toward_positive;
+      c.weakest_negative = c.toward_negative;
+      continue;
+    }
     c.weakest_positive = std::numeric_limits<double>::infinity();
     c.weakest_negative = -std::numeric_limits<double>::infinity();
     const auto& a = pm.joints[static_cast<std::size_t>(j)];

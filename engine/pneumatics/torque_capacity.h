@@ -15,7 +15,8 @@ struct JointCapacity {
   double weakest_positive = 0, weakest_negative = 0;  // the same, at the weakest angle of the ROM
 };
 
-// Per joint of `pm`, at joint angles q (model order); `rom_samples` angles across each ROM.
+// Per joint of `pm`, at joint angles q (model order); `rom_samples` angles across each ROM (at
+// least 2), or 0 for the pose alone (the weakest values are then the pose's).
 std::vector<JointCapacity> torque_capacity(const PneumaticModel& pm, const std::vector<double>& q, int rom_samples = 41);
 
 // needed / capacity in the direction of `needed` (0 for no demand; +inf when the pair gives none

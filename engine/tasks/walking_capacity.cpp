@@ -33,7 +33,7 @@ nlohmann::json walking_capacity(const model::Model& model, const sim::RobotDynam
     for (std::size_t j = 0; j < nj; ++j) finite &= std::isfinite(q[j] = tr.q[j][k]);
     if (!any || !finite) continue;
     const auto load = sim::static_load(model, rd, q, on_ground, 1.0, gravity);
-    const auto cap = pneumatics::torque_capacity(pm, q, 2);  // the pose only: the ROM sweep is the standing check's
+    const auto cap = pneumatics::torque_capacity(pm, q, 0);  // the pose only: the ROM sweep is the standing check's
     for (std::size_t j = 0; j < nj && j < cap.size(); ++j) {
       const double use = pneumatics::capacity_use(load.torque[j], cap[j].toward_positive, cap[j].toward_negative);
       if (use > peak[j].use) peak[j] = {use, load.torque[j], tr.t[k]};
