@@ -29,7 +29,8 @@ blaberus_module(seam DEPS blaberus_model)
 blaberus_module(control DEPS blaberus_seam blaberus_pneumatics blaberus_gait)
 blaberus_module(sim DEPS blaberus_seam blaberus_kinematics blaberus_pneumatics PkgConfig::BULLET)
 blaberus_module(analysis DEPS blaberus_seam blaberus_gait blaberus_record)
-blaberus_module(assemble DEPS blaberus_sim blaberus_control blaberus_record blaberus_ik)
+# The hardware backend's plant and link live in the top-level hardware/ folder (hardware/CMakeLists.txt).
+blaberus_module(assemble DEPS blaberus_sim blaberus_control blaberus_record blaberus_ik blaberus_hardware)
 blaberus_module(tasks DEPS blaberus_assemble blaberus_analysis blaberus_kinematics blaberus_ik blaberus_gait blaberus_record blaberus_plot
                 blaberus_render blaberus_control)
 

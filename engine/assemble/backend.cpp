@@ -2,12 +2,13 @@
 
 #include <array>
 
+#include "assemble/hardware_rig.h"
 #include "common/errors.h"
 
 namespace blaberus::assemble {
 
 const Backend& backend_for(const dsl::LoadedScenario& loaded) {
-  static const std::array<Backend, 2> backends{kinematic_backend(), bullet_backend()};
+  static const std::array<Backend, 3> backends{kinematic_backend(), bullet_backend(), hardware_backend()};
   const dsl::BackendKind kind = loaded.scenario.backend;
   for (const auto& b : backends)
     if (b.kind == kind) return b;

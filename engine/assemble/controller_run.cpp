@@ -14,6 +14,14 @@
 
 namespace blaberus::assemble {
 
+std::vector<double> controller_start_pose(const dsl::LoadedScenario& loaded, const model::Model& model, const GaitPlan& plan,
+                                          const pneumatics::PneumaticModel* pneumatics, const seam::PlantInterfaces& interfaces) {
+  std::vector<double> q0 = initial_pose(loaded, model);
+  if (!q0.empty()) return q0;
+  const control::WalkingController c(walking_controller_setup(loaded, model, plan, pneumatics, 1.0 / loaded.scenario.gait.control_rate.si, q0), interfaces);
+  return {c.joint_targets().begin(), c.joint_targets().end()};
+}
+
 ControllerRun::ControllerRun(const dsl::LoadedScenario& loaded, const model::Model& model, const GaitPlan& plan,
                              record::SignalRegistry& registry, const RecordingOptions& recording)
     : model_(model),
@@ -139,6 +147,13 @@ seam::RunResult ControllerRun::run(const RunControl& control) {
       stats["ring_full"] = std::string(record::to_string(declaration_.real_time ? record::RingFull::Drop : record::RingFull::Block));
       stats["rows_dropped"] = st.dropped;
       stats["ring_full_waits"] = st.blocked;
+      // Where the log has holes: the row (step) after which rows are missing, and how many.
+      nlohmann::ordered_json gaps = nlohmann::ordered_json::array();
+      for (const auto& g : files_->gaps()) {
+        gaps.push_back({{"after_step", g.after_tick}, {"rows", g.rows}});
+        if (events_) events_->append(plant.clock().seconds(g.after_tick * declaration_.control_period), "gap", {{"after_step", g.after_tick}, {"rows", g.rows}});
+      }
+      stats["gaps"] = gaps;
     }
     folder_->set_field("signals", stats);
   }

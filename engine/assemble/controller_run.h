@@ -49,6 +49,11 @@ struct RunControl {
   record::RunFolder* folder = nullptr;
 };
 
+// The joint angles a run starts at (model order): walking.initial.pose, or else the walking
+// controller's first targets. The board emulator starts its plant there too.
+std::vector<double> controller_start_pose(const dsl::LoadedScenario& loaded, const model::Model& model, const GaitPlan& plan,
+                                          const pneumatics::PneumaticModel* pneumatics, const seam::PlantInterfaces& interfaces);
+
 class ControllerRun {
  public:
   // InputError for a controller that does not fit the plant, before the plant is opened. Leaves

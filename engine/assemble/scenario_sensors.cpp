@@ -60,6 +60,35 @@ std::vector<std::string> joints_beyond_sensor_span(const sim::SensorModel& senso
   return out;
 }
 
+std::vector<model::AdcMap> scenario_angle_maps(const dsl::LoadedScenario& loaded, const model::Model& model, int bits, bool announce,
+                                               double generic_margin) {
+  const auto& s = loaded.scenario;
+  const auto table = robot_calibration(loaded, model);
+  if (!table) {
+    std::vector<std::pair<double, double>> ranges;
+    for (const auto& leg : model.legs)
+      for (const auto& rom : leg.rom) ranges.emplace_back(rom.min, rom.max);
+    return sim::SensorModel::span_maps(ranges, generic_margin, bits);
+  }
+  std::vector<model::AdcMap> maps = model::adc_maps(*table, model);
+  for (auto& m : maps) m = sim::SensorModel::rescaled(m, kTableFullCount, bits);
+  std::string shifted;
+  const double full = std::ldexp(1.0, bits) - 1;  // the highest count
+  if (s.robot.sensors->rezero)
+    for (const auto& leg : model.legs)
+      for (int j = 0; j < leg.dof(); ++j) {
+        const auto& rom = leg.rom[static_cast<std::size_t>(j)];
+        auto& m = maps[static_cast<std::size_t>(leg.first_joint + j)];
+        if (const double shift = rezero(m, rom.min, rom.max, full); shift != 0)
+          shifted += fmt::format("{}{}.{} by {:+.1f} counts", shifted.empty() ? "" : ", ", leg.name, leg.joints[static_cast<std::size_t>(j)],
+                                 shift * kTableFullCount / full);
+      }
+  if (announce && !shifted.empty())
+    fmt::print(stderr, "note: the joint sensors ({}) are re-zeroed to ROM '{}' (robot.sensors.rezero; the gains m are table 11's): {}\n",
+               table->file.filename().string(), model.rom_set, shifted);
+  return maps;
+}
+
 std::unique_ptr<sim::SensorModel> scenario_sensor_model(const dsl::LoadedScenario& loaded, const model::Model& model,
                                                         const pneumatics::PneumaticModel* pm, bool announce) {
   const auto& s = loaded.scenario;
@@ -69,23 +98,7 @@ std::unique_ptr<sim::SensorModel> scenario_sensor_model(const dsl::LoadedScenari
   // Without pneumatics no pressure is read; the full scale then only has to be valid.
   const double full_scale = pm ? pm->supply.regulator_absolute * 1.25 : 1e6;
   if (const auto table = robot_calibration(loaded, model)) {
-    std::vector<model::AdcMap> maps = model::adc_maps(*table, model);
-    for (auto& m : maps) m = sim::SensorModel::rescaled(m, kTableFullCount, cfg.bits);
-    std::string shifted;
-    const double full = std::ldexp(1.0, cfg.bits) - 1;  // the highest count
-    if (s.robot.sensors->rezero)
-      for (const auto& leg : model.legs)
-        for (int j = 0; j < leg.dof(); ++j) {
-          const auto& rom = leg.rom[static_cast<std::size_t>(j)];
-          auto& m = maps[static_cast<std::size_t>(leg.first_joint + j)];
-          if (const double shift = rezero(m, rom.min, rom.max, full); shift != 0)
-            shifted += fmt::format("{}{}.{} by {:+.1f} counts", shifted.empty() ? "" : ", ", leg.name, leg.joints[static_cast<std::size_t>(j)],
-                                   shift * kTableFullCount / full);
-        }
-    if (announce && !shifted.empty())
-      fmt::print(stderr, "note: the joint sensors ({}) are re-zeroed to ROM '{}' (robot.sensors.rezero; the gains m are table 11's): {}\n",
-                 table->file.filename().string(), model.rom_set, shifted);
-    auto sm = std::make_unique<sim::SensorModel>(cfg, std::move(maps), full_scale, s.seed);
+    auto sm = std::make_unique<sim::SensorModel>(cfg, scenario_angle_maps(loaded, model, cfg.bits, announce, cfg.calibration_margin.si), full_scale, s.seed);
     if (announce)
       if (const auto beyond = joints_beyond_sensor_span(*sm, model); !beyond.empty()) {
         std::string list;

@@ -21,6 +21,13 @@ namespace blaberus::assemble {
 // file and line (or the key) of what is wrong.
 std::optional<model::JointCalibrationTable> robot_calibration(const dsl::LoadedScenario& loaded, const model::Model& model);
 
+// Per joint, the map from engine angle to A/D counts of `bits`: table 11 (robot.sensors.calibration,
+// re-zeroed as robot.sensors.rezero says; `announce` prints the shifts) or, for a robot without a
+// file, its ROM widened by `generic_margin` spread over the counts. The simulated sensor model and
+// the hardware backend (and its board emulator) read angles through the same maps.
+std::vector<model::AdcMap> scenario_angle_maps(const dsl::LoadedScenario& loaded, const model::Model& model, int bits, bool announce,
+                                               double generic_margin);
+
 // The run's sensor model, or null when it is off. `pm` (may be null) sets the pressure channels'
 // full scale: 1.25 times the regulator's absolute pressure. `announce` prints, as one warning on
 // stderr, the joints whose active ROM (the one the gait and the joint limits use) reaches beyond

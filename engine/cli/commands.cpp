@@ -21,6 +21,7 @@ void register_commands(CLI::App& app) {
   add_export_command(app);
   add_pneumatics_command(app);
   add_study_command(app);
+  add_hw_command(app);
 }
 
 }  // namespace blaberus::cli

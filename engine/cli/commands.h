@@ -28,6 +28,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   bool quiet = false;          // nothing on success, no progress
   double progress_every = 5;   // seconds between progress lines when stderr is not a terminal
+  bool dry_run = false;        // backend hardware: run the loop with every output held closed
 };
 std::filesystem::path run_scenario(const RunArgs& args);
 }  // namespace blaberus::cli
@@ -42,5 +43,6 @@ void add_meshes_command(CLI::App& app);   // meshes generate
 void add_export_command(CLI::App& app);   // export urdf
 void add_pneumatics_command(CLI::App& app);  // pneumatics fit
 void add_study_command(CLI::App& app);    // study run, study merge
+void add_hw_command(CLI::App& app);       // hw keygen (the hardware link's key)
 
 }  // namespace blaberus::cli

@@ -25,6 +25,7 @@ extern "C" void on_stop_signal(int) { g_stop = true; }
 std::filesystem::path run_scenario(const RunArgs& a) {
   std::vector<dsl::Override> overrides;
   for (const auto& s : a.sets) overrides.push_back(dsl::parse_override(s));
+  if (a.dry_run) overrides.push_back(dsl::parse_override("hardware.dry_run=true"));
   // Everything that can be wrong with the input is found before a run folder exists.
   const auto loaded = dsl::load_scenario(a.scenario, overrides);
   const auto model = tasks::compile_and_validate(loaded);
@@ -68,6 +69,7 @@ void add_run_command(CLI::App& app) {
   c->add_option("--out", args->out, "write the run into exactly this folder (created; refused if not empty)");
   c->add_option("--output-root", args->output_root, "where new run folders are made")->capture_default_str();
   c->add_option("--set", args->sets, "override a key: --set key.path=value (repeatable)");
+  c->add_flag("--dry-run", args->dry_run, "backend hardware: run the whole loop against the board and log what would be sent, every valve held closed");
   c->add_flag("--quiet", args->quiet, "print nothing on success (and no progress)");
   c->add_option("--progress-every", args->progress_every,
                 "seconds between progress lines when stderr is not a terminal (a log, a batch job)")

@@ -9,6 +9,7 @@
 
 #include "dsl/dynamics_config.h"
 #include "dsl/gait_config.h"
+#include "dsl/hardware_config.h"
 #include "dsl/ik_config.h"
 #include "dsl/pose_config.h"
 #include "dsl/render_config.h"
@@ -150,6 +151,7 @@ struct Scenario {
   WalkingConfig walking;
   TensioningReflexConfig tensioning_reflex;
   PoseConfig pose;  // task pose
+  HardwareConfig hardware;  // backend hardware
   OutputConfig output;
   std::optional<RenderConfig> render;
   template <class A>
@@ -175,6 +177,7 @@ struct Scenario {
     a.field("dynamics", dynamics, "the Bullet plant: physics step, contacts, feet, terrain, ground model, sensors, divergence guard");
     a.field("walking", walking, "settings of the walking task (mode air | supported | ground | standing, duration, initial state)");
     a.field("tensioning_reflex", tensioning_reflex, "settings of the tensioning_reflex task (air walking without and with the reflex)");
+    a.field("hardware", hardware, "backend hardware: the I/O board's channel map and calibration, the transport (udp | serial | comedi), the real-time loop, the safety layer, the board emulator");
     a.field("pose", pose, "task pose: the joint angles to evaluate and draw, as a pose file writes them (legs: leg or leg type -> joint -> angle)");
     a.field("output", output, "what the run writes");
     a.field("render", render, "snapshots of the run under snapshots/ (OSMesa): {at: [0.6 s], views: [side, iso]} or {every: 50 ms}");
