@@ -52,6 +52,7 @@ if(NOT BLABERUS_GIT_HASH)
 endif()
 
 add_subdirectory(engine)
+add_subdirectory(hardware)
 if(BLABERUS_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -7,7 +7,7 @@ file(GLOB unit_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.
 foreach(src ${unit_tests})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE blaberus_engine GTest::gtest_main PNG::PNG blaberus_warnings)
+  target_link_libraries(${name} PRIVATE blaberus_engine blaberus_hwlink GTest::gtest_main PNG::PNG blaberus_warnings)
   target_compile_definitions(${name} PRIVATE
     BLABERUS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     BLABERUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
