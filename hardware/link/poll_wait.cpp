@@ -14,7 +14,9 @@ PollResult poll_until(int fd, short events, std::chrono::steady_clock::time_poin
   using namespace std::chrono;
   for (;;) {
     // ppoll: a timespec, so a loop at 1 kHz can wait for a fraction of a millisecond.
-    const auto left = duration_cast<nanoseconds>(deadline - steady_clock::now());
+    // Compared before subtracting: a deadline of time_point::min() must not overflow.
+    const auto now = steady_clock::now();
+    const auto left = deadline > now ? duration_cast<nanoseconds>(deadline - now) : nanoseconds(0);
     timespec ts{};
     if (left.count() > 0) {
       ts.tv_sec = static_cast<time_t>(left.count() / 1'000'000'000);
