@@ -60,10 +60,17 @@ SerialPort::~SerialPort() {
 
 void SerialPort::open_with_libserialport(const SerialConfig& config) {
   const std::string& dev = config.device;
-  if (sp_get_port_by_name(dev.c_str(), &port_) != SP_OK) {
+  const sp_return found = sp_get_port_by_name(dev.c_str(), &port_);
+  if (found != SP_OK) {
     port_ = nullptr;
-    throw RunError(fmt::format("cannot open serial device {}: {} (is the board plugged in, and is this its device?)", dev,
-                               sp_message()));
+    // libserialport's own message for a path it does not know is errno's leftover: say more.
+    std::string why = sp_message();
+    struct stat st {};
+    if (::stat(dev.c_str(), &st) != 0)
+      why = fmt::format("{} (is the board plugged in, and is this its device?)", std::strerror(errno));
+    else if (found == SP_ERR_ARG)
+      why = "it is not a serial port the system lists in /sys/class/tty";
+    throw RunError(fmt::format("cannot open serial device {}: {}", dev, why));
   }
   if (sp_open(port_, SP_MODE_READ_WRITE) != SP_OK) {
     const std::string why = sp_message();
