@@ -159,6 +159,7 @@ TEST_F(HardwareLinkSerial, GarbageAndACorruptedFrameAreSkippedAndTheNextFrameArr
   EXPECT_EQ(scan_.sequence, 3u);
   EXPECT_GE(board_->counters().bad_crc, 1u);
   EXPECT_EQ(board_->counters().bad_mac, 0u);
+  EXPECT_TRUE(every_frame_counted_once(board_->counters()));
 }
 
 TEST_F(HardwareLinkSerial, TheSerialFactoryOpensThePtyToo) {

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <future>
 
+#include <gtest/gtest.h>
+
 #include "link/board_endpoint.h"
 #include "link/framed_board.h"
 
@@ -24,6 +26,14 @@ inline void connect(FramedBoard& board, BoardEndpoint& endpoint, std::chrono::mi
 // Polls the endpoint until a command arrives or `wait` passes.
 inline bool next_command(BoardEndpoint& endpoint, BoardEndpoint::Command& out, std::chrono::milliseconds wait = 1000ms) {
   return endpoint.poll(out, Clock::now() + wait);
+}
+
+// Every frame that arrived is counted once: as accepted or under one reason (wrong_peer
+// datagrams are dropped before they count as arrived).
+inline ::testing::AssertionResult every_frame_counted_once(const LinkCounters& c) {
+  const std::uint64_t refused = c.dropped() - c.wrong_peer;
+  if (c.received == c.accepted + refused) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "received " << c.received << " != accepted " << c.accepted << " + refused " << refused;
 }
 
 }  // namespace blaberus::hardware::testing

@@ -127,6 +127,8 @@ TEST_F(HardwareLinkUdp, HandshakeThenCommandsAndScansArriveExactly) {
   EXPECT_EQ(endpoint->counters().heartbeats, 1u);
   EXPECT_EQ(board->counters().malformed + board->counters().bad_mac + board->counters().replayed, 0u);
   EXPECT_EQ(endpoint->counters().dropped(), 0u);
+  EXPECT_TRUE(every_frame_counted_once(board->counters()));
+  EXPECT_TRUE(every_frame_counted_once(endpoint->counters()));
 }
 
 TEST_F(HardwareLinkUdp, TheNewestScanWinsAndTheOlderIsSuperseded) {
@@ -155,6 +157,7 @@ TEST_F(HardwareLinkUdp, ADatagramFromAnotherPortIsDroppedUnread) {
   EXPECT_FALSE(board->wait_inputs(in_, scan_, Clock::now() + 200ms));
   EXPECT_EQ(board->counters().wrong_peer, 1u);
   EXPECT_EQ(board->counters().received, received_before);
+  EXPECT_TRUE(every_frame_counted_once(board->counters()));
   // The same bytes from the board's own port are taken: only the sender was wrong.
   board_faults_->send_raw(frame);
   ASSERT_TRUE(board->wait_inputs(in_, scan_, Clock::now() + 1s));
@@ -291,6 +294,8 @@ TEST_F(HardwareLinkUdp, ReorderedFramesKeepTheNewestAndCountTheOlderReplayed) {
   EXPECT_EQ(cmd_.duties, duties(2));
   EXPECT_FALSE(endpoint->poll(cmd_, Clock::now() + 100ms));
   EXPECT_EQ(endpoint->counters().replayed, 1u);
+  EXPECT_TRUE(every_frame_counted_once(board->counters()));
+  EXPECT_TRUE(every_frame_counted_once(endpoint->counters()));
 }
 
 TEST_F(HardwareLinkUdp, LostCorruptedAndLateFramesAreSeenAsSuch) {
@@ -311,6 +316,7 @@ TEST_F(HardwareLinkUdp, LostCorruptedAndLateFramesAreSeenAsSuch) {
   ASSERT_TRUE(board->wait_inputs(in_, scan_, Clock::now() + 1s));
   EXPECT_EQ(in_, counts(72));
   EXPECT_EQ(scan_.sequence, 3u);  // 1 was lost, 2 corrupted
+  EXPECT_TRUE(every_frame_counted_once(board->counters()));
 }
 
 TEST_F(HardwareLinkUdp, ABoardWithOtherChannelsIsRefusedAtOpen) {
