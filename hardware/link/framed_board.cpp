@@ -36,10 +36,10 @@ FramedBoard::FramedBoard(std::unique_ptr<ByteChannel> channel, const LinkKey& ke
       inputs_(inputs),
       input_bits_(input_bits),
       sender_(*channel_, key_),
-      rx_(wire::kMaxFrameBytes + 1),
-      newest_(static_cast<std::size_t>(std::max(inputs, 0))) {
+      rx_(wire::kMaxFrameBytes + 1) {
   check_channel_counts(outputs, inputs, input_bits);
   require_sodium();
+  newest_.resize(static_cast<std::size_t>(inputs));  // after the check: never sized by a wrong count
 }
 
 void FramedBoard::open(std::chrono::milliseconds timeout) {
