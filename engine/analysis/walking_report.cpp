@@ -124,6 +124,20 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
         }
     }
   }
+  // The real robot's loop and link (backend hardware): timing, drops, what the safety layer did.
+  if (const json* h = at_path(m, {"hardware"})) {
+    out.push_back({"control loop period p50", value_of(*h, {"loop", "period_us", "p50"}), "us", ""});
+    out.push_back({"control loop period p99", value_of(*h, {"loop", "period_us", "p99"}), "us", ""});
+    out.push_back({"control loop period max", value_of(*h, {"loop", "period_us", "max"}), "us", ""});
+    out.push_back({"control loop jitter (wake-up after deadline) p50", value_of(*h, {"loop", "jitter_us", "p50"}), "us", ""});
+    out.push_back({"control loop jitter p99", value_of(*h, {"loop", "jitter_us", "p99"}), "us", ""});
+    out.push_back({"control loop jitter max", value_of(*h, {"loop", "jitter_us", "max"}), "us", ""});
+    out.push_back({"control loop overruns", value_of(*h, {"loop", "overruns"}), "", ""});
+    out.push_back({"link frames dropped (CRC, MAC, replayed, stale, other peer, malformed)", value_of(*h, {"link", "dropped"}), "", ""});
+    out.push_back({"safety: duty changes cut to the rate limit", value_of(*h, {"safety", "rate_limited"}), "", ""});
+    out.push_back({"safety: inlets held closed at a soft limit", value_of(*h, {"safety", "soft_limited"}), "", ""});
+    out.push_back({"safety: inlets held closed above the line pressure limit", value_of(*h, {"safety", "pressure_limited"}), "", ""});
+  }
   // Seed 10.4 in ground walking: the measured poses' static torque against the pairs' capacity.
   if (const json* c = at_path(m, {"walking_capacity"}); c && c->contains("short")) {
     out.push_back({"joints short of torque in ground walking", value_of(*c, {"short"}), "", ""});

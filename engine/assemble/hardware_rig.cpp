@@ -158,6 +158,9 @@ class HardwareRig final : public PlantRig {
         {"realtime", realtime_warning_.empty() ? "SCHED_FIFO and mlockall" : realtime_warning_},
         {"loop", plant_->timing().json(plant_->options().period)},
         {"scans", plant_->scans()},
+        // Board frame numbers skipped between the scans the loop took: frames lost or corrupted on
+        // the way, heartbeats, and frames overtaken by a newer one before the loop read them.
+        {"sequence_gaps", plant_->sequence_gaps()},
         {"link", {{"sent", l.sent}, {"received", l.received}, {"accepted", l.accepted}, {"dropped", l.dropped()}, {"wrong_peer", l.wrong_peer},
                   {"malformed", l.malformed}, {"bad_version", l.bad_version}, {"bad_crc", l.bad_crc}, {"bad_mac", l.bad_mac},
                   {"stale_session", l.stale_session}, {"replayed", l.replayed}, {"superseded", l.superseded}, {"heartbeats", l.heartbeats}}},

@@ -75,7 +75,7 @@ void BoardEmulator::apply_faults(double t) {
       case FaultType::Silence: silent_ = true; break;
       case FaultType::Exit: break;  // run() handles it
       case FaultType::Stuck: stuck_.emplace_back(f.channel, f.value); break;
-      case FaultType::Estop: estop_ = true; break;
+      case FaultType::Estop: estop_ = estop_button_ = true; break;
     }
   }
 }
@@ -118,12 +118,21 @@ int BoardEmulator::run(const std::atomic<bool>& stop) {
       if (!o_.lockstep) continue;
       break;
     }
+    // A new session clears the board's latched safe state (PROTOCOL.md, "heartbeats and watchdogs").
+    if (endpoint_->session_id() != session_) {
+      session_ = endpoint_->session_id();
+      estop_ = estop_button_ = watchdog_tripped_ = false;
+      started = false;
+    }
     if (fresh) {
       ++commands_;
       last_command = Clock::now();
       if (!started) started = true, first = last_command;
       for (std::size_t c = 0; c < command.duties.size() && c < setup_.map.valve_of_output.size(); ++c)
-        if (const int v = setup_.map.valve_of_output[c]; v >= 0) duties_[static_cast<std::size_t>(v)] = command.duties[c] / static_cast<double>(kDutyFull);
+        if (const int v = setup_.map.valve_of_output[c]; v >= 0) {
+          duties_[static_cast<std::size_t>(v)] = command.duties[c] / static_cast<double>(kDutyFull);
+          if (!command.estop) max_duty_ = std::max(max_duty_, duties_[static_cast<std::size_t>(v)]);
+        }
       if (command.estop) estop_ = true;
     }
     if (started) {
@@ -147,7 +156,7 @@ int BoardEmulator::run(const std::atomic<bool>& stop) {
     std::uint16_t status = 0;
     if (estop_ || watchdog_tripped_) status |= kBoardSafeState;
     if (watchdog_tripped_) status |= kBoardWatchdog;
-    if (estop_) status |= kBoardEstop;
+    if (estop_button_) status |= kBoardEstop;
     if (endpoint_->in_session() && !silent_) endpoint_->send_inputs(counts_, status), ++sensor_frames_;
     if (!o_.lockstep || !started) {
       next += seconds(period_);
@@ -163,10 +172,10 @@ nlohmann::json BoardEmulator::summary() const {
   nlohmann::json injected = nlohmann::json::array();
   for (const auto& p : plan_) injected.push_back({{"fault", p.text}, {"injected", p.done}});
   return {{"commands", commands_}, {"plant_steps", steps_}, {"plant_seconds", static_cast<double>(steps_) * period_},
-          {"watchdog_tripped", watchdog_tripped_}, {"estop", estop_},
+          {"watchdog_tripped", watchdog_tripped_}, {"estop", estop_}, {"estop_button", estop_button_},
           {"link", {{"received", c.received}, {"accepted", c.accepted}, {"dropped", c.dropped()}, {"wrong_peer", c.wrong_peer}, {"bad_crc", c.bad_crc},
                     {"bad_mac", c.bad_mac}, {"replayed", c.replayed}, {"stale_session", c.stale_session}, {"malformed", c.malformed}}},
-          {"sensor_frames", sensor_frames_}, {"replayed_frames", replayed_},
+          {"sensor_frames", sensor_frames_}, {"max_duty_commanded", max_duty_}, {"replayed_frames", replayed_},
           {"faults", injected}};
 }
 

@@ -61,9 +61,13 @@ class BoardEmulator {
   std::vector<std::uint16_t> counts_;
   std::vector<double> pressures_;
   std::vector<std::pair<int, int>> stuck_;  // channel, count
-  bool estop_ = false, watchdog_tripped_ = false, silent_ = false;
+  bool estop_ = false;         // the safe state by estop: a command's flag or the button
+  bool estop_button_ = false;  // the board's emergency stop input (fault estop@T)
+  bool watchdog_tripped_ = false, silent_ = false;
   std::uint64_t commands_ = 0, steps_ = 0, sensor_frames_ = 0, replayed_ = 0;
   double period_ = 1e-3;
+  std::uint64_t session_ = 0;
+  double max_duty_ = 0;  // the largest duty any command asked for (a dry run: 0)
 };
 
 }  // namespace blaberus::hardware

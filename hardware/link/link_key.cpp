@@ -21,7 +21,7 @@ static_assert(LinkKey::kBytes >= crypto_generichash_KEYBYTES_MIN && LinkKey::kBy
 namespace {
 
 constexpr std::size_t kHexChars = 2 * LinkKey::kBytes;
-const char* const kKeyHint = "a key file holds 64 hex characters (32 random bytes), e.g. from `openssl rand -hex 32`";
+const char* const kKeyHint = "a key file holds 64 hex characters (32 random bytes), written by `blaberus hw keygen FILE` (mode 0600)";
 
 [[noreturn]] void refuse(const std::string& path, const std::string& message, const std::string& hint = {}) {
   throw InputError(SourceLoc{path}, "", message, hint);

@@ -42,5 +42,6 @@ inline constexpr std::size_t kWelcomeValues = 2 * kNonceValues + 3;     // both 
 inline constexpr std::uint16_t kCommandEstop = 1u << 0;          // command: go to the safe state now
 inline constexpr std::uint16_t kStatusSafeState = 1u << 0;       // sensor: the board's outputs are in the safe state
 inline constexpr std::uint16_t kStatusWatchdogTripped = 1u << 1; // sensor: no valid command for the board's timeout
+inline constexpr std::uint16_t kStatusEstop = 1u << 2;           // sensor: the board's emergency stop input is pressed
 
 }  // namespace blaberus::hardware::wire

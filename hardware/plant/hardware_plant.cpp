@@ -48,8 +48,8 @@ HardwarePlant::HardwarePlant(seam::PlantLayout layout, ChannelMap map, ChannelCa
 std::string HardwarePlant::open() {
   board_->open(o_.connect_timeout);
   const std::string warning = enter_realtime(o_.fifo, o_.priority, o_.lock_memory);
-  // The valves start closed: the first command a board sees is the safe one.
-  send(closed_, false);
+  // No command yet: the board holds its outputs closed until the run's first write, and its
+  // watchdog starts with that command, not with whatever the task does before its first tick.
   const auto deadline = std::chrono::steady_clock::now() + o_.connect_timeout;
   while (!have_scan_) {
     if (board_->wait_inputs(scan_, last_, deadline)) {
@@ -68,6 +68,9 @@ double HardwarePlant::seconds_since_scan() const { return have_scan_ ? timer_.si
 
 bool HardwarePlant::take_scan(bool already_polled) {
   if (!already_polled && !board_->poll_inputs(scan_, last_)) return false;
+  // The board numbers its frames: a jump is frames that never arrived or were overtaken.
+  if (last_sequence_ != 0 && last_.sequence > last_sequence_ + 1) missed_ += last_.sequence - last_sequence_ - 1;
+  last_sequence_ = last_.sequence;
   std::copy(scan_.begin(), scan_.end(), counts_.begin());
   clock_gettime(CLOCK_MONOTONIC, &last_scan_);
   have_scan_ = true;

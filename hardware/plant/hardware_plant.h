@@ -64,6 +64,9 @@ class HardwarePlant final : public seam::Plant {
   LoopTiming timing() const { return timer_.timing(); }
   double seconds_since_scan() const;  // [s], wall time
   std::uint64_t scans() const { return scans_; }
+  // Board frame numbers skipped between the scans taken: lost on the way, or superseded by a
+  // newer one before the loop read it (LinkCounters::superseded says how many of those).
+  std::uint64_t sequence_gaps() const { return missed_; }
   const Board& board() const { return *board_; }
   const HardwarePlantOptions& options() const { return o_; }
 
@@ -90,7 +93,7 @@ class HardwarePlant final : public seam::Plant {
   InputScan last_{};
   timespec last_scan_{};
   bool have_scan_ = false, loop_started_ = false;
-  std::uint64_t scans_ = 0;
+  std::uint64_t scans_ = 0, missed_ = 0, last_sequence_ = 0;
   std::string pending_;  // a plausibility or board problem found while polling
 };
 
