@@ -70,6 +70,8 @@ class ControllerRun {
 
   // "" or a sentence for the report: the rows a real-time loop could not write.
   std::string recording_note() const;
+  // Rows the signal files lack because a real-time loop found the ring full (0 for simulations).
+  std::uint64_t rows_dropped() const { return files_ ? files_->stats().dropped : 0; }
 
   const PlantDeclaration& declaration() const { return declaration_; }
   control::WalkingController& controller() { return *controller_; }

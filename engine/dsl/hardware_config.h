@@ -101,7 +101,7 @@ struct SafetyConfig {
     a.field("watchdog", watchdog, "no valid sensor frame for this long: safe state and stop", {.min = "2 ms", .max = "5 s"});
     a.field("soft_limit_margin", soft_limit_margin, "beyond the active ROM by more than this, the inlet of the muscle that drives the joint further out is held closed", {.min = "0 deg", .max = "45 deg"});
     a.field("max_line_pressure", max_line_pressure, "gauge; a line reading above it has its inlet held closed", {.min = "1 psi", .max = "150 psi"});
-    a.field("max_duty_rate", max_duty_rate, "largest change of a valve duty per second (in whole 0..1 swings per second)", {.min = "1 Hz", .max = "1 MHz"});
+    a.field("max_duty_rate", max_duty_rate, "largest change of a valve duty per second (in whole 0..1 swings per second)", {.min = "1 Hz", .max = "100 kHz"});
     a.field("saturated_for", saturated_for, "an angle channel at its lowest or highest count, or a pressure channel at 0, for this long is implausible (disconnected, shorted): safe state and stop", {.min = "1 ms", .max = "10 s"});
     a.field("stuck_for", stuck_for, "an angle channel that has not changed for this long while its partner on the other side of the joint moved by stuck_partner_counts is stuck: safe state and stop", {.min = "10 ms", .max = "60 s"});
     a.field("stuck_partner_counts", stuck_partner_counts, "see stuck_for", {.min = "2", .max = "255"});

@@ -42,7 +42,11 @@ SETS = {
     "render_workspace_front": WS + ["render.at=[]"], "workspace_front": WS, "workspace_middle": WS,
     "workspace_rear": WS, "workspace_right_legs": WS,
 }
+# Runs only against a board (blaberus-board in cli.hardware_hil, whose runs draw the same walking
+# figures as air_walking_tripod's, audited above).
+NEEDS_BOARD = {"hardware_air_walking"}
 shipped = sorted(os.path.splitext(os.path.basename(f))[0] for f in glob.glob(os.path.join(root, "scenarios", "*.yaml")))
+shipped = [s for s in shipped if s not in NEEDS_BOARD]
 problems = [f"scenario {s} is shipped but not in the audit's list" for s in shipped if s not in SETS]
 problems += [f"scenario {s} is in the audit's list but not shipped" for s in SETS if s not in shipped]
 
