@@ -17,5 +17,6 @@ hardware:
   transport:
     kind: udp
     key_file: ../output/board.key
+    connect_timeout: 20 s        # the board may be started together with the run
     udp: {peer: 127.0.0.1, port: 47000, local_port: 47001}
   safety: {watchdog: 50 ms}

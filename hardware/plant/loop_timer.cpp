@@ -31,9 +31,23 @@ double quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kUnderAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kUnderAddressSanitizer = true;
+#else
+constexpr bool kUnderAddressSanitizer = false;
+#endif
+#else
+constexpr bool kUnderAddressSanitizer = false;
+#endif
+
 std::string enter_realtime(bool fifo, int priority, bool lock_memory) {
   std::string warn;
-  if (lock_memory && mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+  // AddressSanitizer maps terabytes of shadow memory: locking all of it is not an option.
+  if (lock_memory && kUnderAddressSanitizer) warn += "memory is not locked under AddressSanitizer";
+  else if (lock_memory && mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
     warn += fmt::format("mlockall is not permitted ({}), so a page fault can stall the loop", std::strerror(errno));
   if (fifo) {
     sched_param sp{};
