@@ -138,7 +138,6 @@ struct HardwareConfig {
   std::string channel_map;           // required with backend: hardware
   std::string pressure_calibration;  // required with backend: hardware
   SafeStateKind safe_state = SafeStateKind::HoldAir;
-  Time pwm_period = seconds(0.02);
   bool dry_run = false;
   TransportConfig transport;
   AngleFusionConfig fusion;
@@ -150,7 +149,6 @@ struct HardwareConfig {
     a.field("channel_map", channel_map, "CSV: which board channel is which joint, valve, angle sensor side or pressure line (hardware/README.md)");
     a.field("pressure_calibration", pressure_calibration, "CSV: per pressure line p = m * reading + b, psi gauge (the seed's rig line 0.3712 x - 6.9159)");
     a.field("safe_state", safe_state, "what a fault, a signal, an estop and the end of a run leave the valves in: hold_air (every valve closed, the robot holds its posture) | vent (outlets open)");
-    a.field("pwm_period", pwm_period, "the board's PWM period: a duty d opens the valve for d times this", {.min = "1 ms", .max = "1 s"});
     a.field("dry_run", dry_run, "run the whole loop and log what would be sent, with every output held closed (also --dry-run)");
     a.field("transport", transport, "how the board is reached");
     a.field("fusion", fusion, "how a joint's two angle channels are combined");
