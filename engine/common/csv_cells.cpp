@@ -18,4 +18,16 @@ std::vector<CsvCell> csv_cells(const std::string& line) {
   return cells;
 }
 
+void for_each_csv_line(std::istream& in, const std::function<void(int, const std::vector<CsvCell>&)>& row) {
+  std::string text;
+  int line = 0;
+  while (std::getline(in, text)) {
+    ++line;
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    const auto start = text.find_first_not_of(" \t");
+    if (start == std::string::npos || text[start] == '#') continue;
+    row(line, csv_cells(text));
+  }
+}
+
 }  // namespace blaberus

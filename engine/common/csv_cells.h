@@ -1,6 +1,8 @@
 #pragma once
 // One line of a hand-written CSV file split at its commas, each cell trimmed and with the column
 // where its text starts, so a reader's errors can point at file:line:col.
+#include <functional>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -12,5 +14,9 @@ struct CsvCell {
 };
 
 std::vector<CsvCell> csv_cells(const std::string& line);
+
+// Calls `row` with the 1-based line number and the cells of every line of `in` that is neither
+// blank nor a '#' comment (a trailing '\r' is dropped).
+void for_each_csv_line(std::istream& in, const std::function<void(int line, const std::vector<CsvCell>& cells)>& row);
 
 }  // namespace blaberus

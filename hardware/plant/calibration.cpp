@@ -30,20 +30,13 @@ PressureCalibration load_pressure_calibration(const std::filesystem::path& file,
   cal.file = file;
   cal.lines.assign(static_cast<std::size_t>(2 * layout.joint_count()), {});
   std::vector<int> seen(cal.lines.size(), 0);
-  std::string text;
-  int line = 0;
   bool header = false;
-  while (std::getline(in, text)) {
-    ++line;
-    if (!text.empty() && text.back() == '\r') text.pop_back();
-    const auto start = text.find_first_not_of(" \t");
-    if (start == std::string::npos || text[start] == '#') continue;
-    const auto cells = csv_cells(text);
+  for_each_csv_line(in, [&](int line, const std::vector<CsvCell>& cells) {
     if (!header) {
       if (cells.size() != 3 || cells[0].text != "line" || cells[1].text != "m" || cells[2].text != "b")
         throw InputError(SourceLoc{f, line, 1}, "", "the header is not 'line,m,b'", "the first line that is not a comment is 'line,m,b'");
       header = true;
-      continue;
+      return;
     }
     if (cells.size() != 3) throw InputError(SourceLoc{f, line, 1}, "", fmt::format("{} fields, expected 3 (line,m,b)", cells.size()));
     const std::string& name = cells[0].text;
@@ -63,7 +56,7 @@ PressureCalibration load_pressure_calibration(const std::filesystem::path& file,
     c.line = line;
     seen[k] = line;
     cal.lines[k] = c;
-  }
+  });
   for (std::size_t k = 0; k < seen.size(); ++k)
     if (seen[k] == 0)
       throw InputError(SourceLoc{f}, "", fmt::format("the line {}.{} has no row", layout.joint_name(static_cast<int>(k / 2)), k % 2 ? "extensor" : "flexor"),

@@ -43,22 +43,15 @@ ChannelMap load_channel_map(const std::filesystem::path& file, const seam::Plant
   std::vector<int> output_line, input_line;  // per channel: the line that used it, 0 = free
   std::vector<int> valve_line(static_cast<std::size_t>(layout.valve_count()), 0);
   std::vector<std::array<int, 4>> input_signal_line(static_cast<std::size_t>(n), {0, 0, 0, 0});
-  std::string text;
-  int line = 0;
   bool header = false;
   const std::string f = file.string();
-  while (std::getline(in, text)) {
-    ++line;
-    if (!text.empty() && text.back() == '\r') text.pop_back();
-    const auto start = text.find_first_not_of(" \t");
-    if (start == std::string::npos || text[start] == '#') continue;
-    const auto cells = csv_cells(text);
+  for_each_csv_line(in, [&](int line, const std::vector<CsvCell>& cells) {
     if (!header) {
       std::string got;
       for (const auto& c : cells) got += (got.empty() ? "" : ",") + c.text;
       if (got != kHeader) throw InputError(SourceLoc{f, line, 1}, "", fmt::format("the header is '{}'", got), fmt::format("the first line that is not a comment is '{}'", kHeader));
       header = true;
-      continue;
+      return;
     }
     if (cells.size() != 4)
       throw InputError(SourceLoc{f, line, 1}, "", fmt::format("{} fields, expected 4 ({})", cells.size(), kHeader));
@@ -100,7 +93,7 @@ ChannelMap load_channel_map(const std::filesystem::path& file, const seam::Plant
       if (static_cast<int>(map.input.size()) <= channel) map.input.resize(static_cast<std::size_t>(channel) + 1);
       map.input[static_cast<std::size_t>(channel)] = {joint, static_cast<InputSignal>(signal), what};
     }
-  }
+  });
   if (!header) throw InputError(SourceLoc{f}, "", "the channel map has no header and no rows", fmt::format("write the header '{}' and one row per channel", kHeader));
   for (int j = 0; j < n; ++j) {
     for (int s = 0; s < 4; ++s) {

@@ -43,6 +43,7 @@ HardwarePlant::HardwarePlant(seam::PlantLayout layout, ChannelMap map, ChannelCa
   sent_ = requested_;
   closed_ = requested_;
   set_safe_mode(o_.safe_mode);
+  clock_gettime(CLOCK_MONOTONIC, &epoch_);
 }
 
 std::string HardwarePlant::open() {
@@ -75,7 +76,8 @@ bool HardwarePlant::take_scan(bool already_polled) {
   clock_gettime(CLOCK_MONOTONIC, &last_scan_);
   have_scan_ = true;
   ++scans_;
-  if (pending_.empty()) pending_ = monitor_.check(counts_, timer_.elapsed());
+  // Plausibility times run from the plant's construction, before and through the run alike.
+  if (pending_.empty()) pending_ = monitor_.check(counts_, timer_.since(epoch_));
   if (pending_.empty() && (last_.status & kBoardEstop)) pending_ = "the board reports its emergency stop";
   if (pending_.empty() && (last_.status & kBoardWatchdog))
     pending_ = "the board's own watchdog tripped (it received no valid command in time) and put its valves in the safe state";

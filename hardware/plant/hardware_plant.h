@@ -92,6 +92,7 @@ class HardwarePlant final : public seam::Plant {
   std::vector<double> angles_, pressures_, requested_, sent_, closed_;
   InputScan last_{};
   timespec last_scan_{};
+  timespec epoch_{};  // construction: the plausibility checks' time zero
   bool have_scan_ = false, loop_started_ = false;
   std::uint64_t scans_ = 0, missed_ = 0, last_sequence_ = 0;
   std::string pending_;  // a plausibility or board problem found while polling
