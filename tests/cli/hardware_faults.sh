@@ -25,7 +25,7 @@ run() {
 }
 
 # expect_safe NAME WORDS AT [LATEST]: the run failed (exit 1) at a fault whose message contains
-# WORDS, no earlier than AT and no later than LATEST (default: the 50 ms watchdog and 150 ms of
+# WORDS, no earlier than AT (less 0.1 s: the two sides' clocks) and no later than LATEST (default: the 50 ms watchdog and 150 ms of
 # slack after AT), in the safe state, with every signal row up to the fault written.
 expect_safe() {
   [ "$rc" = 1 ] || fail "$1: exit $rc, expected 1: $(cat "$tmp/$1.out")"
@@ -36,7 +36,9 @@ m = json.load(open(f"{d}/manifest.json"))
 assert m["status"] == "failed", m["status"]
 f = m["faults"][0]
 assert words in f["message"], f["message"]
-assert at <= f["t"] <= latest, f
+# The run's plant time counts loop cycles (a skipped deadline is not counted) and the emulator
+# times its faults by the wall clock from the first command it saw: allow them 0.1 s apart.
+assert at - 0.1 <= f["t"] <= latest, f
 assert m["signals"]["rows_dropped"] == 0, m["signals"]
 t = [float(r[0]) for r in list(csv.reader(open(f"{d}/signals.csv")))[1:]]
 assert t[-1] >= f["t"] - 0.011, (t[-1], f["t"])  # logged at 100 Hz up to the fault
