@@ -140,10 +140,7 @@ class HardwareRig final : public PlantRig {
     for (std::size_t j = 0; j < disagree_.size(); ++j) {
       registry.set(disagree_[j], dis[j]);
       registry.set(limited_[j], lim[j]);
-      const auto& jc = plant_->channel_map().joints[j];
-      for (std::size_t m = 0; m < 2; ++m)
-        registry.set(lines_[2 * j + m], plant_->calibration().pressure(static_cast<int>(2 * j + m), counts[static_cast<std::size_t>(jc.pressure[m])]) -
-                                            plant_->calibration().atmosphere());
+      for (std::size_t m = 0; m < 2; ++m) registry.set(lines_[2 * j + m], plant_->line_pressures()[2 * j + m] - plant_->calibration().atmosphere());
     }
     registry.set(since_scan_, plant_->seconds_since_scan());
     registry.set(dropped_, static_cast<double>(plant_->link().dropped()));

@@ -97,22 +97,18 @@ std::unique_ptr<sim::SensorModel> scenario_sensor_model(const dsl::LoadedScenari
   cfg.enabled = true;
   // Without pneumatics no pressure is read; the full scale then only has to be valid.
   const double full_scale = pm ? pm->supply.regulator_absolute * 1.25 : 1e6;
-  if (const auto table = robot_calibration(loaded, model)) {
-    auto sm = std::make_unique<sim::SensorModel>(cfg, scenario_angle_maps(loaded, model, cfg.bits, announce, cfg.calibration_margin.si), full_scale, s.seed);
-    if (announce)
-      if (const auto beyond = joints_beyond_sensor_span(*sm, model); !beyond.empty()) {
-        std::string list;
-        for (const auto& b : beyond) list += (list.empty() ? "" : ", ") + b;
-        fmt::print(stderr, "warning: the joint sensors ({}) do not read all of ROM '{}' on {} joint{}; beyond their span the controller "
-                           "sees the saturated end: {}\n",
-                   table->file.filename().string(), model.rom_set, beyond.size(), beyond.size() > 1 ? "s" : "", list);
-      }
-    return sm;
-  }
-  std::vector<std::pair<double, double>> ranges;
-  for (const auto& leg : model.legs)
-    for (const auto& rom : leg.rom) ranges.emplace_back(rom.min, rom.max);
-  return std::make_unique<sim::SensorModel>(cfg, ranges, full_scale, s.seed);
+  auto sm = std::make_unique<sim::SensorModel>(cfg, scenario_angle_maps(loaded, model, cfg.bits, announce, cfg.calibration_margin.si), full_scale, s.seed);
+  // Only a calibration file can leave part of the ROM unread (the generic span covers it).
+  const bool calibrated = s.robot.sensors && !s.robot.sensors->calibration.empty();
+  if (announce && calibrated)
+    if (const auto beyond = joints_beyond_sensor_span(*sm, model); !beyond.empty()) {
+      std::string list;
+      for (const auto& b : beyond) list += (list.empty() ? "" : ", ") + b;
+      fmt::print(stderr, "warning: the joint sensors ({}) do not read all of ROM '{}' on {} joint{}; beyond their span the controller "
+                         "sees the saturated end: {}\n",
+                 std::filesystem::path(s.robot.sensors->calibration).filename().string(), model.rom_set, beyond.size(), beyond.size() > 1 ? "s" : "", list);
+    }
+  return sm;
 }
 
 }  // namespace blaberus::assemble

@@ -42,6 +42,7 @@ HardwarePlant::HardwarePlant(seam::PlantLayout layout, ChannelMap map, ChannelCa
   requested_.assign(static_cast<std::size_t>(lay.valve_count()), 0);
   sent_ = requested_;
   closed_ = requested_;
+  outgoing_ = requested_;
   set_safe_mode(o_.safe_mode);
   clock_gettime(CLOCK_MONOTONIC, &epoch_);
 }
@@ -109,18 +110,11 @@ void HardwarePlant::do_write(const seam::Commands& cmd) {
 }
 
 void HardwarePlant::send(std::span<const double> duties, bool estop) {
-  std::fill(wire_.begin(), wire_.end(), 0);
-  double safe[4];
-  for (std::size_t v = 0; v < map_.output_of_valve.size(); ++v) {
-    // The interlock works per muscle (inlet, outlet pairs): copy the pair, interlock, convert.
-    if (v % 2 == 0) {
-      safe[0] = duties[v];
-      safe[1] = duties[v + 1];
-      interlock(std::span<double>(safe, 2));
-    }
-    const double d = safe[v % 2];
-    wire_[static_cast<std::size_t>(map_.output_of_valve[v])] = static_cast<std::uint16_t>(std::lround(d * kDutyFull));
-  }
+  // Every path to the wire passes the interlock, on a copy: the caller's duties stay as logged.
+  std::copy(duties.begin(), duties.end(), outgoing_.begin());
+  interlock(outgoing_);
+  for (std::size_t v = 0; v < map_.output_of_valve.size(); ++v)
+    wire_[static_cast<std::size_t>(map_.output_of_valve[v])] = static_cast<std::uint16_t>(std::lround(outgoing_[v] * kDutyFull));
   board_->send_outputs(wire_, estop);
 }
 

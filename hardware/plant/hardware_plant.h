@@ -58,6 +58,7 @@ class HardwarePlant final : public seam::Plant {
   std::span<const std::uint16_t> counts() const { return counts_; }       // newest scan, per input channel
   std::span<const double> sent_duties() const { return sent_; }           // per engine valve, after the guard
   std::span<const double> requested_duties() const { return requested_; }  // per engine valve, from the controller
+  std::span<const double> line_pressures() const { return pressures_; }     // newest scan [Pa, absolute], 2 per joint
   const InputMonitor& monitor() const { return monitor_; }
   const OutputGuard& guard() const { return guard_; }
   LinkCounters link() const { return board_->counters(); }
@@ -89,7 +90,7 @@ class HardwarePlant final : public seam::Plant {
   OutputGuard guard_;
   LoopTimer timer_;
   std::vector<std::uint16_t> counts_, scan_, wire_;
-  std::vector<double> angles_, pressures_, requested_, sent_, closed_;
+  std::vector<double> angles_, pressures_, requested_, sent_, closed_, outgoing_;
   InputScan last_{};
   timespec last_scan_{};
   timespec epoch_{};  // construction: the plausibility checks' time zero
