@@ -26,6 +26,8 @@ struct RobotDynamics;
 
 namespace blaberus::assemble {
 
+struct AirRamps;
+
 // What a backend's plant will be, known before it is opened.
 struct PlantDeclaration {
   seam::PlantInterfaces interfaces;
@@ -64,6 +66,9 @@ class PlantRig {
   virtual const sim::RobotDynamics* robot_dynamics() const { return nullptr; }
   virtual const pneumatics::PneumaticModel* pneumatic_model() const { return nullptr; }
   virtual void write_files(const record::RunFolder& /*run*/) const {}
+  // The air ramps before and after the controller's run (the real robot, assemble/air_ramps.h);
+  // null for a plant that starts precharged.
+  virtual AirRamps* air_ramps() { return nullptr; }
 };
 
 struct Backend {

@@ -8,6 +8,7 @@
 #include "assemble/control_period.h"
 #include "assemble/scenario_pneumatics.h"
 #include "assemble/scenario_sensors.h"
+#include "assemble/start_precharge.h"
 #include "common/atomic_file.h"
 #include "common/errors.h"
 #include "record/signal_scheme.h"
@@ -259,7 +260,7 @@ nlohmann::json start_balance(const model::Model& model, const sim::RobotDynamics
 
 }  // namespace
 
-void place_rig(BulletRig& rig, const dsl::LoadedScenario& loaded, const model::Model& model, const std::vector<double>& q0) {
+void place_rig(BulletRig& rig, const dsl::LoadedScenario& loaded, const model::Model& model, const std::vector<double>& q0, bool precharge) {
   const auto& s = loaded.scenario;
   const auto& w = s.walking;
   const double radius = s.dynamics.feet.active().radius.si;
@@ -279,17 +280,11 @@ void place_rig(BulletRig& rig, const dsl::LoadedScenario& loaded, const model::M
   body.translation().z() = air ? top + reach + w.air_clearance.si : w.initial.body_height ? w.initial.body_height->si : touch + w.initial.drop.si;
 
   std::vector<double> gauge;
-  switch (rig.pneumatics ? w.initial.precharge : dsl::PrechargeKind::None) {
-    case dsl::PrechargeKind::None: break;
-    case dsl::PrechargeKind::Uniform: gauge.assign(static_cast<std::size_t>(rig.pneumatics->line_count()), w.initial.pressure.si); break;
-    case dsl::PrechargeKind::InverseStatics: {
-      const std::vector<char> on_ground(model.legs.size(), air ? 0 : 1);
-      const double share = air ? 0.0 : w.mode == dsl::WalkingMode::Supported ? 1.0 - w.support_fraction : 1.0;
-      rig.load = sim::static_load(model, rig.dynamics, q0, on_ground, share, s.dynamics.gravity.si);
-      rig.precharge = sim::precharge_pressures(*rig.pneumatics, q0, rig.load.torque, w.initial.pressure.si);
-      gauge = rig.precharge.gauge;
-      break;
-    }
+  if (rig.pneumatics && precharge) {
+    auto start = start_precharge(loaded, model, rig.dynamics, *rig.pneumatics, q0);
+    rig.load = std::move(start.load);
+    rig.precharge = std::move(start.precharge);
+    gauge = std::move(start.gauge);
   }
   rig.balance = start_balance(model, rig.dynamics, q0, feet, s.dynamics.gravity.si, rig.pneumatics);
   rig.bullet->restart_from(q0, body, gauge);

@@ -78,8 +78,9 @@ void validate_bullet_rig(const dsl::LoadedScenario& loaded, const model::Model& 
 std::unique_ptr<BulletRig> make_bullet_rig(const dsl::LoadedScenario& loaded, const model::Model& model, const pneumatics::PneumaticModel* pm);
 
 // The start at joint angles q0: the body where the walking mode wants it (held in the air, or
-// `drop` above the ground), muscles precharged (when the rig has them), plant reset to it.
-void place_rig(BulletRig& rig, const dsl::LoadedScenario& loaded, const model::Model& model, const std::vector<double>& q0);
+// `drop` above the ground), muscles precharged (when the rig has them and `precharge`; else at
+// the atmosphere, as the real robot rests before its air ramp), plant reset to it.
+void place_rig(BulletRig& rig, const dsl::LoadedScenario& loaded, const model::Model& model, const std::vector<double>& q0, bool precharge = true);
 
 // Physics ticks per control period; InputError at gait.control_rate when not whole.
 seam::Ticks control_ticks(const dsl::LoadedScenario& loaded);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "assemble/air_ramps.h"
 #include "assemble/controller_setup.h"
 #include "assemble/scenario_pneumatics.h"
 #include "record/signal_files.h"
@@ -131,7 +132,21 @@ seam::RunResult ControllerRun::run(const RunControl& control) {
     if (control.progress) control.progress->update(control.progress_label, static_cast<std::size_t>(v.time.seconds * 1e3),
                                                    static_cast<std::size_t>(control.duration * 1e3), "ms simulated");
   };
-  const seam::RunResult result = loop.run(ro, [this](const seam::Sensors& s, seam::Commands& c) { (*controller_)(s, c); }, observe);
+  // On the real robot the air comes up before the controller's first tick and goes down after a
+  // normal end (assemble/air_ramps.h); the controller's run keeps plant time from 0.
+  AirRamps* ramps = rig_->air_ramps();
+  const AirRampRun ramp_run{plant, control.stop, decimation_, folder_ ? folder_->file("pressurisation.csv") : std::filesystem::path()};
+  seam::RunResult result;
+  if (ramps) result = run_air_ramp(*ramps, "up", ramp_run);
+  if (result.ok()) {
+    if (ramps) plant.reset();
+    ro.safe_state_at_end = !ramps;
+    result = loop.run(ro, [this](const seam::Sensors& s, seam::Commands& c) { (*controller_)(s, c); }, observe);
+    if (ramps && result.ok()) {
+      const auto down = run_air_ramp(*ramps, "down", ramp_run);
+      if (!down.ok()) result.status = down.status, result.faults = down.faults, result.error = "during the air ramp down" + (down.error.empty() ? std::string() : ": " + down.error);
+    }
+  }
   if (control.progress) {
     // The last logged tick is before the end; the closing line shows where the run stopped.
     control.progress->update(control.progress_label, static_cast<std::size_t>(std::max(0.0, plant.clock().seconds(result.end - result.start)) * 1e3),

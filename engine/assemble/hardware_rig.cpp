@@ -4,14 +4,17 @@
 
 #include <cmath>
 
+#include "assemble/air_ramps.h"
 #include "assemble/scenario_pneumatics.h"
 #include "assemble/scenario_sensors.h"
+#include "assemble/start_precharge.h"
 #include "common/errors.h"
 #include "link/board_factory.h"
 #include "link/link_config.h"
 #include "link/link_key.h"
 #include "link/serial_rate.h"
 #include "record/signal_scheme.h"
+#include "sim/robot_dynamics.h"
 
 namespace blaberus::assemble {
 namespace {
@@ -111,6 +114,8 @@ class HardwareRig final : public PlantRig {
   bool body_in_world() const override { return false; }
   bool feet_meet_ground() const override { return false; }
   void set_realtime_warning(std::string w) { realtime_warning_ = std::move(w); }
+  void set_air_ramps(AirRamps r) { ramps_ = std::move(r); }
+  AirRamps* air_ramps() override { return ramps_ ? &*ramps_ : nullptr; }
 
   void add_signals(record::SignalRegistry& registry, int d) override {
     const auto& map = plant_->channel_map();
@@ -163,11 +168,13 @@ class HardwareRig final : public PlantRig {
                   {"stale_session", l.stale_session}, {"replayed", l.replayed}, {"superseded", l.superseded}, {"heartbeats", l.heartbeats}}},
         {"safety", {{"rate_limited", g.rate_limited}, {"soft_limited", g.soft_limited}, {"pressure_limited", g.pressure_limited},
                     {"sensor_disagreements", plant_->monitor().disagreements()}}}};
+    if (ramps_) metrics["hardware"]["pressurisation"] = ramps_->results;
   }
 
  private:
   std::unique_ptr<hardware::HardwarePlant> plant_;
   std::string realtime_warning_;
+  std::optional<AirRamps> ramps_;
   std::vector<record::SignalId> counts_, sent_, disagree_, limited_, lines_;
   record::SignalId since_scan_, dropped_;
 };
@@ -192,8 +199,23 @@ PlantDeclaration declare_hardware(const dsl::LoadedScenario& loaded, const model
   return d;
 }
 
+// The air ramps' plan: the start pose's precharge (inverse statics by default) on every line.
+AirRamps air_ramps_for(const dsl::LoadedScenario& loaded, const model::Model& model, const pneumatics::PneumaticModel& pm, const std::vector<double>& q0) {
+  const auto& p = loaded.scenario.hardware.pressurisation;
+  AirRamps r;
+  r.atmosphere = pm.atmosphere;
+  const auto start = start_precharge(loaded, model, sim::robot_dynamics(model, &loaded.sources), pm, q0);
+  r.target.assign(static_cast<std::size_t>(pm.line_count()), pm.atmosphere);
+  for (std::size_t l = 0; l < start.gauge.size() && l < r.target.size(); ++l) r.target[l] += start.gauge[l];
+  const double dt = 1.0 / loaded.scenario.gait.control_rate.si;
+  r.up = {p.up.si, p.max_rate.si, p.band.si, dt};
+  r.down = {p.down.si, p.max_rate.si, p.band.si, dt};
+  r.tolerance = p.tolerance.si;
+  return r;
+}
+
 std::unique_ptr<PlantRig> open_hardware(const dsl::LoadedScenario& loaded, const model::Model& model, const pneumatics::PneumaticModel* pm,
-                                        const std::vector<double>&) {
+                                        const std::vector<double>& q0) {
   if (!pm) throw RunError("backend hardware opened without the robot's pneumatics");
   auto setup = hardware_setup(loaded, model, *pm);
   auto plant = std::make_unique<hardware::HardwarePlant>(seam::layout_of(model), std::move(setup.map), std::move(*setup.calibration),
@@ -202,6 +224,11 @@ std::unique_ptr<PlantRig> open_hardware(const dsl::LoadedScenario& loaded, const
   if (!warning.empty()) fmt::print(stderr, "warning: {}\n", warning);
   auto rig = std::make_unique<HardwareRig>(std::move(plant));
   rig->set_realtime_warning(warning);
+  if (loaded.scenario.hardware.pressurisation.ramp) {
+    auto ramps = air_ramps_for(loaded, model, *pm, q0);
+    ramps.soft_limits = [p = &static_cast<hardware::HardwarePlant&>(rig->plant())](bool on) { p->set_soft_limits(on); };
+    rig->set_air_ramps(std::move(ramps));
+  }
   return rig;
 }
 

@@ -134,6 +134,29 @@ struct EmulatorConfig {
   }
 };
 
+// The air at the start and the normal end of a run (the robot rests vented): each line's demand
+// moves in a straight line from what the line reads to its target, the precharge of the start pose
+// from the inverse statics (walking.initial.precharge) going up and the atmosphere going down, and
+// a pressure loop on the measured line pressure follows it. A fault or a signal skips the way down:
+// the safe state acts at once.
+struct PressurisationConfig {
+  bool ramp = true;
+  Time up = seconds(2);
+  Time down = seconds(2);
+  Q<Dim{-1, 1, -3, 0}> max_rate{250e3};  // Pa/s
+  Pressure band{20e3};
+  Pressure tolerance{20e3};
+  template <class A>
+  void visit(A& a) {
+    a.field("ramp", ramp, "bring the air up before the controller starts and down after a normal end (false: start as the lines are, end in the safe state at once)");
+    a.field("up", up, "time for every line's demand to rise from what it reads to the start pose's precharge", {.min = "0.01 s", .max = "600 s"});
+    a.field("down", down, "time for every line's demand to fall to the atmosphere after a normal end", {.min = "0.01 s", .max = "600 s"});
+    a.field("max_rate", max_rate, "no line's demand changes faster than this; a line whose ramp would be steeper takes longer", {.min = "1 kPa/s", .max = "10000 kPa/s"});
+    a.field("band", band, "pressure error at which the loop opens a valve fully (proportional below it)", {.min = "1 kPa", .max = "500 kPa"});
+    a.field("tolerance", tolerance, "a line further than this from its target when its ramp ends is reported (the run goes on; the report and walking_metrics.json say which)", {.min = "1 kPa", .max = "500 kPa"});
+  }
+};
+
 struct HardwareConfig {
   std::string channel_map;           // required with backend: hardware
   std::string pressure_calibration;  // required with backend: hardware
@@ -144,6 +167,7 @@ struct HardwareConfig {
   SafetyConfig safety;
   RealtimeConfig realtime;
   EmulatorConfig emulator;
+  PressurisationConfig pressurisation;
   template <class A>
   void visit(A& a) {
     a.field("channel_map", channel_map, "CSV: which board channel is which joint, valve, angle sensor side or pressure line (hardware/README.md)");
@@ -154,6 +178,7 @@ struct HardwareConfig {
     a.field("fusion", fusion, "how a joint's two angle channels are combined");
     a.field("safety", safety, "the safety layer below every controller: watchdog, limits, sensor plausibility");
     a.field("realtime", realtime, "the loop's scheduling");
+    a.field("pressurisation", pressurisation, "the air ramps at the start and the normal end of a run");
     a.field("emulator", emulator, "blaberus-board (the pneumatic Bullet plant of dynamics: behind an emulated board): its sensor effects and its own watchdog");
   }
 };

@@ -39,8 +39,8 @@ void OutputGuard::apply(std::span<const double> desired, std::span<const double>
       double& inlet = out[seam::valve_index(static_cast<int>(j), static_cast<seam::Muscle>(muscle), seam::Valve::Inlet)];
       if (inlet > 0) ++counter, inlet = 0, limited_[j] = 1;
     };
-    if (std::isfinite(q) && q > lim.max) close_inlet(up, counts_.soft_limited);
-    if (std::isfinite(q) && q < lim.min) close_inlet(1 - up, counts_.soft_limited);
+    if (soft_limits_ && std::isfinite(q) && q > lim.max) close_inlet(up, counts_.soft_limited);
+    if (soft_limits_ && std::isfinite(q) && q < lim.min) close_inlet(1 - up, counts_.soft_limited);
     for (int m = 0; m < 2; ++m) {
       const std::size_t line = 2 * j + static_cast<std::size_t>(m);
       if (line < line_pressures.size() && std::isfinite(line_pressures[line]) && line_pressures[line] > s_.max_line_pressure)

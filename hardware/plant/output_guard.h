@@ -44,6 +44,10 @@ class OutputGuard {
   void apply(std::span<const double> desired, std::span<const double> angles, std::span<const double> line_pressures, std::span<double> out);
   // Duties that were sent by another path (the safe state): the rate limit continues from them.
   void sent(std::span<const double> duties);
+  // Off while the air first comes up (assemble/air_ramps.h): a joint resting on its stop beyond
+  // the soft limit would otherwise never get the co-contraction air of the start pose. The rate
+  // limit, the pressure limit and the interlock stay.
+  void set_soft_limits(bool on) { soft_limits_ = on; }
 
   const GuardCounts& counts() const { return counts_; }
   // Per joint, whether the last apply() held one of its inlets closed (for the log).
@@ -54,6 +58,7 @@ class OutputGuard {
   std::vector<double> previous_;
   std::vector<std::uint8_t> limited_;
   GuardCounts counts_;
+  bool soft_limits_ = true;
 };
 
 }  // namespace blaberus::hardware
