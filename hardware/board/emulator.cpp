@@ -4,11 +4,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <thread>
 
 #include "assemble/controller_run.h"
 #include "assemble/gait_plan.h"
 #include "assemble/scenario_pneumatics.h"
+#include "common/atomic_file.h"
 #include "common/errors.h"
 #include "link/link_key.h"
 #include "plant/hardware_plant.h"
@@ -35,7 +37,8 @@ BoardEmulator::BoardEmulator(const dsl::LoadedScenario& loaded, const model::Mod
   const auto plan = assemble::plan_gait(loaded, model);
   const auto q0 = assemble::controller_start_pose(loaded, model, plan, &*pm_, HardwarePlant::declaration(seam::layout_of(model)));
   rig_ = assemble::make_bullet_rig(loaded, model, &*pm_);
-  assemble::place_rig(*rig_, loaded, model, q0);
+  // With air ramps the robot rests vented until the controller brings the air up, as the real one does.
+  assemble::place_rig(*rig_, loaded, model, q0, !s.hardware.pressurisation.ramp);
 
   std::vector<std::pair<double, double>> rom;
   for (const auto& j : pm_->joints) rom.emplace_back(j.rom_min, j.rom_max);
@@ -52,9 +55,28 @@ BoardEmulator::BoardEmulator(const dsl::LoadedScenario& loaded, const model::Mod
   duties_.assign(static_cast<std::size_t>(model.valve_count()), 0.0);
   counts_.assign(static_cast<std::size_t>(setup_.map.inputs), 0);
   pressures_.assign(pm_->lines.size(), pm_->atmosphere);
+  opened_.assign(static_cast<std::size_t>(setup_.map.outputs), 0);
 }
 
 BoardEmulator::~BoardEmulator() = default;
+
+void BoardEmulator::write_truth(std::span<const double> q, double t) {
+  // The lab's protractor and reference gauge: what the robot really does, a few times a second.
+  const auto now = Clock::now();
+  if (now < next_truth_) return;
+  next_truth_ = now + seconds(0.02);
+  const auto& lay = rig_->bullet->layout();
+  std::string head = "t", row = fmt::format("{:.4f}", t);
+  for (int j = 0; j < lay.joint_count(); ++j) {
+    head += "," + lay.joint_name(j);
+    row += fmt::format(",{:.3f}", q[static_cast<std::size_t>(j)] * 180.0 / std::numbers::pi);
+  }
+  for (std::size_t l = 0; l < pressures_.size(); ++l) {
+    head += "," + lay.joint_name(static_cast<int>(l / 2)) + (l % 2 ? ".extensor" : ".flexor");
+    row += fmt::format(",{:.3f}", (pressures_[l] - pm_->atmosphere) / 6894.757293168361);
+  }
+  write_file_atomic(o_.truth, head + "\n" + row + "\n");
+}
 
 void BoardEmulator::apply_faults(double t) {
   for (auto& f : plan_) {
@@ -122,6 +144,7 @@ int BoardEmulator::run(const std::atomic<bool>& stop) {
     if (endpoint_->session_id() != session_) {
       session_ = endpoint_->session_id();
       estop_ = estop_button_ = watchdog_tripped_ = false;
+      std::fill(opened_.begin(), opened_.end(), 0);  // the summary's outputs are the last session's
       started = false;
     }
     if (fresh) {
@@ -132,7 +155,10 @@ int BoardEmulator::run(const std::atomic<bool>& stop) {
         if (const int v = setup_.map.valve_of_output[c]; v >= 0) {
           duties_[static_cast<std::size_t>(v)] = command.duties[c] / static_cast<double>(kDutyFull);
           if (!command.estop) max_duty_ = std::max(max_duty_, duties_[static_cast<std::size_t>(v)]);
+          if (command.duties[c] > 0) ++opened_[c];
         }
+      for (std::size_t v = 0; v + 1 < duties_.size(); v += 2)
+        if (duties_[v] > 0 && duties_[v + 1] > 0) ++both_open_;  // an inlet and the outlet of one muscle
       if (command.estop) estop_ = true;
     }
     if (started) {
@@ -152,6 +178,7 @@ int BoardEmulator::run(const std::atomic<bool>& stop) {
     if (const auto* ps = plant.pneumatic_state())
       for (std::size_t l = 0; l < pressures_.size(); ++l) pressures_[l] = ps->lines[l].pressure;
     sensors_->read(q, pressures_, period_, counts_);
+    if (!o_.truth.empty()) write_truth(q, t);
     for (const auto& [c, v] : stuck_) counts_[static_cast<std::size_t>(c)] = static_cast<std::uint16_t>(v);
     std::uint16_t status = 0;
     if (estop_ || watchdog_tripped_) status |= kBoardSafeState;
@@ -170,12 +197,17 @@ int BoardEmulator::run(const std::atomic<bool>& stop) {
 nlohmann::json BoardEmulator::summary() const {
   const auto c = endpoint_->counters();
   nlohmann::json injected = nlohmann::json::array();
+  // Which board outputs any command opened, and in how many frames: what a valve test drove.
+  nlohmann::json opened = nlohmann::json::object();
+  for (std::size_t c = 0; c < opened_.size(); ++c)
+    if (opened_[c] > 0) opened[std::to_string(c)] = opened_[c];
   for (const auto& p : plan_) injected.push_back({{"fault", p.text}, {"injected", p.done}});
   return {{"commands", commands_}, {"plant_steps", steps_}, {"plant_seconds", static_cast<double>(steps_) * period_},
           {"watchdog_tripped", watchdog_tripped_}, {"estop", estop_}, {"estop_button", estop_button_},
           {"link", {{"received", c.received}, {"accepted", c.accepted}, {"dropped", c.dropped()}, {"wrong_peer", c.wrong_peer}, {"bad_crc", c.bad_crc},
                     {"bad_mac", c.bad_mac}, {"replayed", c.replayed}, {"stale_session", c.stale_session}, {"malformed", c.malformed}}},
           {"sensor_frames", sensor_frames_}, {"max_duty_commanded", max_duty_}, {"replayed_frames", replayed_},
+          {"opened_outputs", opened}, {"muscle_frames_with_inlet_and_outlet_open", both_open_},
           {"faults", injected}};
 }
 

@@ -28,6 +28,7 @@ struct EmulatorOptions {
   bool lockstep = false;              // --clock commands
   double duration = 0;                // [s] of run time after the first command; 0: until stopped
   std::vector<std::string> faults;    // --fault specs
+  std::string truth;                  // --truth: where the true joint angles and line pressures go
 };
 
 class BoardEmulator {
@@ -46,6 +47,7 @@ class BoardEmulator {
  private:
   void apply_faults(double t);
   void step_plant(bool have_command);
+  void write_truth(std::span<const double> q, double t);
 
   const dsl::LoadedScenario& loaded_;
   const model::Model& model_;
@@ -68,6 +70,9 @@ class BoardEmulator {
   double period_ = 1e-3;
   std::uint64_t session_ = 0;
   double max_duty_ = 0;  // the largest duty any command asked for (a dry run: 0)
+  std::vector<std::uint64_t> opened_;  // per board output: command frames of the last session with it open
+  std::uint64_t both_open_ = 0;        // muscle-frames with its inlet and outlet open together, every session
+  std::chrono::steady_clock::time_point next_truth_{};
 };
 
 }  // namespace blaberus::hardware

@@ -26,7 +26,7 @@ extern "C" void on_stop(int) { g_stop = true; }
 struct Args {
   std::string scenario;
   std::vector<std::string> sets, faults;
-  std::string transport, pty, controller = "127.0.0.1", clock = "wall", summary;
+  std::string transport, pty, controller = "127.0.0.1", clock = "wall", summary, truth;
   double duration = 0;
 };
 
@@ -68,6 +68,7 @@ int serve(const Args& a) {
   o.lockstep = a.clock == "commands";
   o.duration = a.duration;
   o.faults = a.faults;
+  o.truth = a.truth;
   hardware::BoardEmulator board(loaded, model, std::move(channel), o);
   std::signal(SIGINT, on_stop);
   std::signal(SIGTERM, on_stop);
@@ -95,6 +96,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"wall", "commands"}))->capture_default_str();
   app.add_option("--duration", a.duration, "stop after this much run time [s] (0: until SIGINT or SIGTERM)")->check(CLI::Range(0.0, 1e6));
   app.add_option("--fault", a.faults, "inject a fault: KIND@SECONDS[:ARG] (drop, corrupt, reorder, replay, delay, silence, exit, stuck, estop; hardware/README.md)");
+  app.add_option("--truth", a.truth, "keep this CSV file (a header and one row, rewritten every 20 ms) at the emulated robot's true joint angles [deg] and line pressures [psi gauge]: the protractor and reference gauge of hw calibrate");
   app.add_option("--summary", a.summary, "write the board's counters and the faults it injected to this JSON file at the end");
   try {
     app.parse(argc, argv);

@@ -50,6 +50,7 @@ class ChannelCalibration {
   double vented_count(int line) const { return pressure_count(line, atmosphere_); }
   double pressure_resolution(int line) const;                   // [Pa] per count
   const model::AdcMap& angle_map(int joint) const { return angle_a_.at(static_cast<std::size_t>(joint)); }
+  const PressureCalibration& pressure_calibration() const { return pressure_; }
 
  private:
   std::vector<model::AdcMap> angle_a_;

@@ -78,7 +78,7 @@ bool HardwarePlant::take_scan(bool already_polled) {
   have_scan_ = true;
   ++scans_;
   // Plausibility times run from the plant's construction, before and through the run alike.
-  if (pending_.empty()) pending_ = monitor_.check(counts_, timer_.since(epoch_));
+  if (std::string implausible = monitor_.check(counts_, timer_.since(epoch_)); pending_.empty() && o_.stop_on_implausible) pending_ = std::move(implausible);
   if (pending_.empty() && (last_.status & kBoardEstop)) pending_ = "the board reports its emergency stop";
   if (pending_.empty() && (last_.status & kBoardWatchdog))
     pending_ = "the board's own watchdog tripped (it received no valid command in time) and put its valves in the safe state";

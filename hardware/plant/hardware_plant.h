@@ -28,6 +28,9 @@ struct HardwarePlantOptions {
   double watchdog = 0.05;      // [s] without a valid sensor scan
   std::chrono::milliseconds connect_timeout{1000};
   bool dry_run = false;        // every output held closed; what would be sent is kept for the log
+  // false for the bring-up tools (hw check, hw monitor): an implausible channel is flagged in
+  // monitor().flags() and shown, not a fault that ends the session.
+  bool stop_on_implausible = true;
   bool fifo = true, lock_memory = true;
   int priority = 80;
   std::size_t expected_cycles = 100000;  // sizes the timing buffers
@@ -59,8 +62,10 @@ class HardwarePlant final : public seam::Plant {
   std::span<const double> sent_duties() const { return sent_; }           // per engine valve, after the guard
   std::span<const double> requested_duties() const { return requested_; }  // per engine valve, from the controller
   std::span<const double> line_pressures() const { return pressures_; }     // newest scan [Pa, absolute], 2 per joint
+  std::span<const double> angles() const { return angles_; }                // newest scan, fused [rad] per joint
   const InputMonitor& monitor() const { return monitor_; }
   const OutputGuard& guard() const { return guard_; }
+  void set_soft_limits(bool on) { guard_.set_soft_limits(on); }
   LinkCounters link() const { return board_->counters(); }
   LoopTiming timing() const { return timer_.timing(); }
   double seconds_since_scan() const;  // [s], wall time

@@ -11,7 +11,7 @@ scenario=scenarios/hardware_air_walking.yaml
 "$exe" hw keygen "$tmp/board.key" > /dev/null
 # Normal scheduling in tests: a SCHED_FIFO loop that overran on a loaded machine (a sanitizer
 # build beside other tests) would starve the emulator it waits for.
-common=(--set hardware.realtime.fifo=false --set hardware.realtime.lock_memory=false --set "hardware.transport.key_file=$tmp/board.key" --set hardware.transport.udp.port=47210
+common=(--set hardware.pressurisation.ramp=false --set hardware.realtime.fifo=false --set hardware.realtime.lock_memory=false --set "hardware.transport.key_file=$tmp/board.key" --set hardware.transport.udp.port=47210
         --set hardware.transport.udp.local_port=47211 --set walking.duration=2.5s --set walking.settle=0.5s)
 
 # run NAME [FAULT...]: the board with those faults, then the run; leaves the run's exit code in $rc.

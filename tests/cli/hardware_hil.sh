@@ -13,7 +13,7 @@ set +e; "$exe" hw keygen "$tmp/board.key" > "$tmp/out" 2>&1; rc=$?; set -e
 [ "$rc" = 2 ] && grep -q "exists" "$tmp/out" || fail "keygen over an existing key: exit $rc, $(cat "$tmp/out")"
 # Normal scheduling in tests: a SCHED_FIFO loop that overran on a loaded machine (a sanitizer
 # build beside other tests) would starve the emulator it waits for.
-common=(--set hardware.realtime.fifo=false --set hardware.realtime.lock_memory=false --set "hardware.transport.key_file=$tmp/board.key" --set hardware.transport.udp.port=47110
+common=(--set hardware.pressurisation.ramp=false --set hardware.realtime.fifo=false --set hardware.realtime.lock_memory=false --set "hardware.transport.key_file=$tmp/board.key" --set hardware.transport.udp.port=47110
         --set hardware.transport.udp.local_port=47111 --set walking.duration=5s)
 
 start_board "$scenario" "${common[@]}" --summary "$tmp/board_udp.json"
