@@ -26,7 +26,9 @@ blaberus_module(pneumatics DEPS blaberus_model)
 # The seam between control and the world, and the controllers: neither links Bullet (a test
 # builds an executable from them alone, tests/seam/).
 blaberus_module(seam DEPS blaberus_model)
-blaberus_module(control DEPS blaberus_seam blaberus_pneumatics blaberus_gait)
+# Puppet files (joint targets against time): read, checked and interpolated; the model only.
+blaberus_module(puppet DEPS blaberus_model)
+blaberus_module(control DEPS blaberus_seam blaberus_pneumatics blaberus_gait blaberus_puppet)
 blaberus_module(sim DEPS blaberus_seam blaberus_kinematics blaberus_pneumatics PkgConfig::BULLET)
 blaberus_module(analysis DEPS blaberus_seam blaberus_gait blaberus_record)
 # The hardware backend's plant and link live in the top-level hardware/ folder (hardware/CMakeLists.txt).
