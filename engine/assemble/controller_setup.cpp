@@ -4,6 +4,7 @@
 
 #include "assemble/ik_setup.h"
 #include "assemble/initial_pose.h"
+#include "assemble/scenario_puppet.h"
 #include "common/errors.h"
 #include "control/joint_control.h"
 #include "model/pose.h"
@@ -61,6 +62,7 @@ control::WalkingControllerSetup walking_controller_setup(const dsl::LoadedScenar
   }
   setup.hold_pose = s.walking.mode == dsl::WalkingMode::Standing;
   if (setup.hold_pose) setup.hold_q = pose;
+  setup.puppet = scenario_puppet(loaded, model);  // read and checked before any plant is opened
   return setup;
 }
 

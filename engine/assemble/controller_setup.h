@@ -2,7 +2,8 @@
 // The one builder of the walking controller's setup from a resolved scenario: foot paths, the
 // gait configuration and Cruse phases, an IK solver per leg, the control period, and for plants
 // that take valve duties the joint control (the ground gain set whenever the feet can touch the
-// ground) with the tensioning reflex; a standing scenario holds its pose file instead of walking.
+// ground) with the tensioning reflex; a standing scenario holds its pose file instead of walking,
+// and walking.puppet.file (read and checked here, assemble/scenario_puppet.h) replaces the gait.
 // The walking task, the gait task and the benchmark all build their controller here.
 #include "assemble/gait_plan.h"
 #include "control/walking_controller.h"

@@ -46,6 +46,11 @@ WalkingController::WalkingController(WalkingControllerSetup setup, const seam::P
   leg_q_.assign(at(max_dof), 0.0);
   choose_interfaces(plant);
 
+  if (s_.puppet) {
+    playback_.emplace(s_.puppet);
+    play(0.0);  // the first row: where a plant is opened
+    return;
+  }
   if (s_.hold_pose) {
     q_target_ = s_.hold_q;
     for (std::size_t l = 0; l < nl; ++l)
@@ -91,6 +96,20 @@ void WalkingController::check_setup(const seam::PlantInterfaces& plant) {
         throw InputError(fmt::format("plant '{}' has joint {} where the model has {}", plant.name,
                                      plant.layout.joint_name(leg.first_joint + j), want));
     }
+  if (s_.puppet) {
+    if (s_.hold_pose) throw InputError(std::string(kName) + ": a puppet file to play and a pose to hold at once");
+    const auto& joints = s_.puppet->joints;
+    for (const auto& leg : m.legs)
+      for (int j = 0; j < leg.dof(); ++j) {
+        const auto i = at(leg.first_joint + j);
+        if (i >= joints.size() || joints[i] != leg.name + "." + leg.joints[at(j)])
+          throw InputError(fmt::format("{}: the puppet file has {} where the model has {}.{}", kName, i < joints.size() ? joints[i] : "no joint",
+                                       leg.name, leg.joints[at(j)]));
+      }
+    if (joints.size() != at(nj)) throw InputError(fmt::format("{}: the puppet file has {} joints, the model {}", kName, joints.size(), nj));
+    if (s_.puppet->legs.size() != nl) throw InputError(fmt::format("{}: the puppet file has {} legs, the model {}", kName, s_.puppet->legs.size(), nl));
+    return;
+  }
   if (s_.hold_pose) {
     if (static_cast<int>(s_.hold_q.size()) != nj)
       throw InputError(fmt::format("{}: {} angles to hold for {} joints", kName, s_.hold_q.size(), nj));
@@ -140,7 +159,11 @@ void WalkingController::choose_interfaces(const seam::PlantInterfaces& plant) {
 
 void WalkingController::operator()(const seam::Sensors& sensors, seam::Commands& cmd) {
   measure(sensors);
-  if (gait_) plan(sensors.time.seconds);
+  t_ = sensors.time.seconds;
+  if (playback_)
+    play(t_);
+  else if (gait_)
+    plan(t_);
   for (int j = 0; j < static_cast<int>(mode_.size()); ++j)
     if (mode_[at(j)] == seam::CommandInterface::Position) cmd.set_position(j, q_target_[at(j)]);
   if (any_valves_) drive_valves(sensors, cmd);
@@ -176,6 +199,13 @@ void WalkingController::plan(double t) {
   }
 }
 
+void WalkingController::play(double t) {
+  playback_->targets(t, q_target_);
+  const model::Model& m = *s_.model;
+  for (std::size_t l = 0; l < m.legs.size(); ++l)
+    foot_targets_[l] = kinematics::foot_position(m.legs[l], std::span<const double>(q_target_).subspan(at(m.legs[l].first_joint), at(m.legs[l].dof())));
+}
+
 void WalkingController::drive_valves(const seam::Sensors& sensors, seam::Commands& cmd) {
   const auto& pm = *s_.pneumatics;
   const auto& c = s_.joint_control;
@@ -200,7 +230,10 @@ void WalkingController::drive_valves(const seam::Sensors& sensors, seam::Command
   }
 }
 
-bool WalkingController::stance(int leg) const { return gait_ ? gait_->legs().at(at(leg)).stance : true; }
+bool WalkingController::stance(int leg) const {
+  if (playback_) return playback_->stance(t_, at(leg));
+  return gait_ ? gait_->legs().at(at(leg)).stance : true;
+}
 
 double WalkingController::stance_speed() const {
   if (cruse_) return cruse_->stance_speed();
@@ -210,20 +243,22 @@ double WalkingController::stance_speed() const {
 }
 
 double WalkingController::pep_target(int leg) const {
+  if (playback_) return std::numeric_limits<double>::quiet_NaN();  // a file has no PEP
   if (cruse_) return cruse_->pep_target(leg);
   if (at(leg) < s_.paths.size()) return s_.paths[at(leg)].pep;
   return std::numeric_limits<double>::quiet_NaN();
 }
 
 const gait::Gait& WalkingController::gait() const {
-  if (!gait_) throw RunError(std::string(kName) + " holds a pose; it has no gait");
+  if (!gait_) throw RunError(std::string(kName) + (playback_ ? " plays a puppet file" : " holds a pose") + "; it has no gait");
   return *gait_;
 }
 
 void WalkingController::command_speed(double v) {
   if (!cruse_)
-    throw InputError(gait_ ? "the pre-planned tripod has a fixed period; speed changes need the Cruse network"
-                           : std::string(kName) + " holds a pose; it has no speed to change");
+    throw InputError(gait_       ? "the pre-planned tripod has a fixed period; speed changes need the Cruse network"
+                     : playback_ ? std::string(kName) + " plays a puppet file; its targets are fixed"
+                                 : std::string(kName) + " holds a pose; it has no speed to change");
   cruse_->command_speed(v);
 }
 

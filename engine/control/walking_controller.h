@@ -1,6 +1,7 @@
 #pragma once
 // The control pipeline as one object that runs unchanged on every plant (kinematic, Bullet,
-// hardware): gait -> foot targets -> IK -> joint targets, and on joints where the plant takes
+// hardware): gait -> foot targets -> IK -> joint targets (or the joint targets of a puppet file,
+// interpolated at the control rate, with FK of them as foot targets), and on joints where the plant takes
 // valve duties, joint control with the tensioning reflex -> duty cycles. It is made from a
 // plant's declaration (seam::PlantInterfaces), before any plant is opened, and sees the plant only
 // through Sensors and Commands; which interface each joint gets is decided once, when it is made.
@@ -21,6 +22,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -34,6 +36,8 @@
 #include "ik/leg_solver.h"
 #include "model/model.h"
 #include "pneumatics/pneumatic_model.h"
+#include "puppet/puppet_file.h"
+#include "puppet/puppet_playback.h"
 #include "seam/commands.h"
 #include "seam/interfaces.h"
 #include "seam/sensors.h"
@@ -55,6 +59,9 @@ struct WalkingControllerSetup {
   ControllerSettings joint_control;  // make_controller(...) (gains per joint, reflex)
   bool hold_pose = false;            // standing: no gait, hold `hold_q` (joint targets) instead
   std::vector<double> hold_q;        // [rad] per joint
+  // Play this file's joint targets instead of gait -> IK (assemble::scenario_puppet, checked);
+  // the gait, paths and solvers are then not used. Past its end the last row is held.
+  std::shared_ptr<const puppet::PuppetFile> puppet;
 };
 
 class WalkingController {
@@ -77,11 +84,12 @@ class WalkingController {
   std::span<const double> joint_targets() const { return q_target_; }  // [rad] per joint
   const std::vector<Eigen::Vector3d>& foot_targets() const { return foot_targets_; }  // BC frame per leg
   const std::vector<Eigen::Vector3d>& feet_measured() const { return feet_; }  // FK of measured angles
-  bool stance(int leg) const;
-  double stance_speed() const;      // [m/s] of the reference (front) leg; 0 when holding a pose
-  double pep_target(int leg) const;  // [m] x in the BC frame; the nominal PEP for the tripod
+  bool stance(int leg) const;       // a puppet file's stance column (in stance without one)
+  double stance_speed() const;      // [m/s] of the reference (front) leg; 0 when holding a pose or playing a file
+  double pep_target(int leg) const;  // [m] x in the BC frame; the nominal PEP for the tripod; NaN playing a file
   std::int64_t ik_off_target() const { return ik_off_; }  // answers whose FK misses by > 0.05 in
-  const gait::Gait& gait() const;   // RunError when holding a pose
+  const gait::Gait& gait() const;   // RunError when holding a pose or playing a file
+  const puppet::PuppetPlayback* playback() const { return playback_ ? &*playback_ : nullptr; }
   gait::CruseGait* cruse() { return cruse_; }  // nullptr for the tripod and when holding a pose
   const gait::CruseGait* cruse() const { return cruse_; }
   void command_speed(double v);     // [m/s]; InputError for the tripod (its period is fixed)
@@ -93,10 +101,13 @@ class WalkingController {
   void choose_interfaces(const seam::PlantInterfaces& plant);
   void measure(const seam::Sensors& sensors);
   void plan(double t);
+  void play(double t);
   void drive_valves(const seam::Sensors& sensors, seam::Commands& cmd);
 
   WalkingControllerSetup s_;
   std::unique_ptr<gait::Gait> gait_;
+  std::optional<puppet::PuppetPlayback> playback_;
+  double t_ = 0;  // [s] plant time of the last tick
   gait::CruseGait* cruse_ = nullptr;
   std::vector<dsl::TimelineEvent> timeline_;  // sorted by time
   std::size_t next_event_ = 0;

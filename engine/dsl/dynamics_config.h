@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dsl/archive.h"
+#include "dsl/puppet_config.h"
 #include "dsl/quantity_types.h"
 #include "dsl/sensor_config.h"
 #include "dsl/terrain_config.h"
@@ -149,6 +150,7 @@ struct WalkingConfig {
   Length air_clearance = inches(2);
   std::string figure_leg = "RF";
   InitialConfig initial;
+  PuppetConfig puppet;
   template <class A>
   void visit(A& a) {
     a.field("mode", mode, "air (body held, feet free) | supported (a support carries part of the weight) | ground | standing (hold the pose)");
@@ -158,6 +160,7 @@ struct WalkingConfig {
     a.field("air_clearance", air_clearance, "air: lowest reachable foot point above the ground", {.min = "0 in", .max = "1 m"});
     a.field("figure_leg", figure_leg, "leg of the joint-angle figure");
     a.field("initial", initial, "initial pose, height and muscle pressures");
+    a.field("puppet", puppet, "play joint targets from a puppet file instead of the gait and IK: {file: walk.puppet.csv, max_joint_speed: 500 deg/s, rom_margin: 5 deg}");
   }
 };
 

@@ -7,6 +7,7 @@
 
 #include "analysis/gait_metrics.h"
 #include "assemble/controller_run.h"
+#include "assemble/scenario_puppet.h"
 #include "assemble/ik_setup.h"
 #include "common/atomic_file.h"
 #include "plot/figure.h"
@@ -168,6 +169,7 @@ void validate_gait(const dsl::LoadedScenario& loaded, const model::Model& model)
   for (const auto& l : model.legs) legs.push_back(l.name);
   assemble::check_ik_config(loaded, model, legs, diags);
   if (!diags.empty()) throw InputError(std::move(diags));
+  (void)assemble::scenario_puppet(loaded, model);  // refuses walking.puppet.file: it plays in the walking task
   assemble::backend_for(loaded).validate(loaded, model);
   (void)assemble::plan_gait(loaded, model);  // the workspace check: InputError before a run folder exists
   validate_snapshots(loaded, model, 0.0, g.duration.si);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <ctime>
+#include <numbers>
 #include <optional>
 #include <nlohmann/json.hpp>
 
@@ -17,6 +18,7 @@
 #include "assemble/controller_run.h"
 #include "assemble/controller_setup.h"
 #include "assemble/ik_setup.h"
+#include "assemble/scenario_puppet.h"
 #include "common/atomic_file.h"
 #include "tasks/figure_formats.h"
 #include "tasks/snapshots.h"
@@ -59,6 +61,7 @@ void validate_walking(const dsl::LoadedScenario& loaded, const model::Model& mod
   validate_animal_comparison(loaded, model);
   (void)assemble::plan_gait(loaded, model);
   (void)assemble::initial_pose(loaded, model);
+  (void)assemble::scenario_puppet(loaded, model);  // read and checked: a file that fails never starts a run
   backend.validate(loaded, model);
   validate_snapshots(loaded, model, 0.0, s.walking.duration.si);
 }
@@ -68,7 +71,9 @@ bool run_walking(TaskContext& ctx) {
   const auto& s = loaded.scenario;
   const auto& model = ctx.model;
   const auto plan = assemble::plan_gait(loaded, model);
-  for (const auto& w : plan.report.warnings) fmt::print(stderr, "warning: {} (inside the workspace margin)\n", w.str());
+  // A puppet file's targets were checked on their own; the gait's paths move no joint then.
+  if (s.walking.puppet.file.empty())
+    for (const auto& w : plan.report.warnings) fmt::print(stderr, "warning: {} (inside the workspace margin)\n", w.str());
 
   record::SignalRegistry registry;
   const int decimation = static_cast<int>(std::llround(s.gait.control_rate.si / s.gait.log_rate.si));
@@ -98,6 +103,13 @@ bool run_walking(TaskContext& ctx) {
   metrics["run"] = {{"status", std::string(seam::to_string(result.status))}, {"summary", result.summary()},
                     {"ik_off_target", run.controller().ik_off_target()}, {"backend", std::string(dsl::enum_name(s.backend))},
                     {"mode", std::string(dsl::enum_name(s.walking.mode))}, {"gait", std::string(dsl::enum_name(s.gait.generator))}};
+  const puppet::PuppetPlayback* puppet = run.controller().playback();
+  // A run longer than its puppet file holds the file's last row for the rest of it (the report
+  // says so when that is more than a row's time: a recorded run's file ends a row before its end).
+  const double held = puppet ? std::max(0.0, tr.sim_seconds - puppet->file().duration()) : 0.0;
+  if (puppet)
+    metrics["run"]["puppet"] = {{"file", puppet->file().file.string()}, {"source", puppet->file().source}, {"rows", puppet->file().rows()},
+                                {"rate_hz", puppet->file().rate}, {"duration_s", puppet->file().duration()}, {"last_row_held_s", held}};
   rig.add_metrics(metrics);
   // Seed 10.4 while walking on the ground (the standing check is balance.actuator_capacity).
   if (s.walking.mode == dsl::WalkingMode::Ground && rig.robot_dynamics() && rig.pneumatic_model())
@@ -140,11 +152,20 @@ bool run_walking(TaskContext& ctx) {
   rep.title = fmt::format("Walking: {} ({}, {})", s.name, rig.label(), dsl::enum_name(s.walking.mode));
   rep.summary = result.summary() + ".";
   for (const auto& f : result.faults) rep.summary += "\n- " + f.str();
-  for (const auto& note : {snaps.note, run.recording_note()})
+  std::string puppet_note;
+  if (puppet && held > 1 / puppet->file().rate + 1e-9)
+    puppet_note = fmt::format("The puppet file ends at {:g} s: the run held its last row for the remaining {:g} s.", puppet->file().duration(), held);
+  for (const auto& note : {snaps.note, run.recording_note(), puppet_note})
     if (!note.empty()) rep.summary += "\n\n" + note;
   rep.facts = {{"task", fmt::format("walking, {} mode, {:g} s (metrics after {:g} s)", dsl::enum_name(s.walking.mode), s.walking.duration.si,
                                     s.walking.settle.si)},
                {"backend", rig.label()}};
+  if (puppet)
+    rep.facts.push_back({"targets", fmt::format("puppet file `{}` ({} rows at {:g} Hz, {:g} s; {}), checked against the {} ROM + {:g} deg and {:g} deg/s; "
+                                                "the gait below does not move the joints",
+                                                s.walking.puppet.file, puppet->file().rows(), puppet->file().rate, puppet->file().duration(),
+                                                puppet->file().source.empty() ? "no source given" : puppet->file().source, model.rom_set,
+                                                s.walking.puppet.rom_margin.si * 180 / std::numbers::pi, s.walking.puppet.max_joint_speed.si * 180 / std::numbers::pi)});
   for (auto& f : assemble::gait_facts(s)) rep.facts.push_back(std::move(f));
   rep.metrics = analysis::walking_report_metrics(metrics, false);
   rep.tables = {analysis::walking_joint_error_table(metrics)};
