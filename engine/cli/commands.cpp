@@ -22,6 +22,7 @@ void register_commands(CLI::App& app) {
   add_pneumatics_command(app);
   add_study_command(app);
   add_hw_command(app);
+  add_puppet_command(app);
 }
 
 }  // namespace blaberus::cli

@@ -44,5 +44,6 @@ void add_export_command(CLI::App& app);   // export urdf
 void add_pneumatics_command(CLI::App& app);  // pneumatics fit
 void add_study_command(CLI::App& app);    // study run, study merge
 void add_hw_command(CLI::App& app);       // hw keygen (the hardware link's key)
+void add_puppet_command(CLI::App& app);   // puppet record, plan, check
 
 }  // namespace blaberus::cli
