@@ -72,7 +72,7 @@ std::vector<Diagnostic> check_diagnostics(const PuppetFile& p, const PuppetCheck
       const double q = p.row(jc.first_out)[jc.joint];
       const bool low = q < jc.rom_min - c.limits.rom_margin;
       d.push_back({cell_of(p, jc.first_out, jc.joint), "",
-                   fmt::format("{} at {} is {:.2f} deg, {} its ROM ({} set, {:.2f}..{:.2f} deg) by more than the margin {:g} deg; {} of {} rows are out",
+                   fmt::format("{} at {} is {:.2f} deg, {} its ROM ({} set, {:.2f}..{:.2f} deg) by more than the margin {:g} deg; {} of {} rows beyond it",
                                name, at_row(p, jc.first_out), deg(q), low ? "below" : "above", c.rom_set, deg(jc.rom_min), deg(jc.rom_max),
                                margin, jc.rows_out, p.rows()),
                    fmt::format("a file made within this robot's ROM (gait.rom names the set), or a wider {}.rom_margin", key)});

@@ -170,7 +170,7 @@ PuppetFile load_puppet(const std::filesystem::path& file, const model::Model& mo
     const double want = static_cast<double>(r) / p.rate;
     if (std::abs(t - want) > kTimeTolerance / p.rate)
       fail(cells[0].column, fmt::format("t = {} s, but row {} at {:g} Hz is at t = {:.6f} s", cells[0].text, r + 1, p.rate, want),
-           "rows are at a uniform rate from t = 0, one per 1/rate (line " + std::to_string(rate_line) + ")");
+           fmt::format("one row per 1/rate from t = 0; the rate is on line {}", rate_line));
     p.q.resize(p.q.size() + nj);
     p.columns.resize(p.q.size());
     std::fill(stance_row.begin(), stance_row.end(), 1);

@@ -72,7 +72,7 @@ TEST(PuppetCheck, ATargetBeyondTheRomAndMarginFailsNamingItsRowJointValueAndLimi
   ASSERT_EQ(d.size(), 1u);
   EXPECT_NE(d[0].message.find(fmt::format("RF.cf at row 3 (t = 0.020 s) is {:.2f} deg, above its ROM", (rom.max + 2 * kDeg) / kDeg)), std::string::npos)
       << d[0].message;
-  EXPECT_NE(d[0].message.find(fmt::format("..{:.2f} deg) by more than the margin 1 deg; 2 of 5 rows are out", rom.max / kDeg)), std::string::npos) << d[0].message;
+  EXPECT_NE(d[0].message.find(fmt::format("..{:.2f} deg) by more than the margin 1 deg; 2 of 5 rows beyond it", rom.max / kDeg)), std::string::npos) << d[0].message;
   EXPECT_NE(d[0].hint.find("walking.puppet.rom_margin"), std::string::npos);
   // A wider margin lets it pass.
   EXPECT_TRUE(puppet::check_puppet(p, m, {.rom_margin = 2.5 * kDeg, .max_joint_speed = kLimits.max_joint_speed}).ok());
