@@ -152,7 +152,7 @@ for row in re.findall(r"^\| `(blaberus [^|]*?)` (?:/ `(blaberus [^|]*?)` )?\|", 
         form = form.replace("\x00", "|")
         words = form.split()[1:]
         sub = [w for w in words[:2] if re.fullmatch(r"[a-z]+", w)]
-        if len(sub) == 2 and sub[1] not in ("solve", "train", "generate", "urdf", "fit", "run", "merge", "keygen"):
+        if len(sub) == 2 and sub[1] not in ("solve", "train", "generate", "urdf", "fit", "run", "merge", "keygen", "record", "plan", "check"):
             sub = sub[:1]
         h = subprocess.run([exe, *sub, "--help"], capture_output=True, text=True)
         if h.returncode != 0:
