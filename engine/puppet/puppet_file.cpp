@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -210,9 +211,11 @@ std::string format_puppet(const PuppetFile& p) {
     if (p.has_stance[l]) s += ",stance." + p.legs[l];
   s += "\n";
   const std::size_t nl = p.legs.size();
+  // Microseconds (finer above 10 kHz, so a time stays well inside the reader's 1 % of a period)
+  // and ten-thousandths of a degree: far finer than the robot's 8-bit sensors.
+  const int digits = std::max(6, static_cast<int>(std::ceil(std::log10(p.rate))) + 3);
   for (std::size_t r = 0; r < p.rows(); ++r) {
-    // Microseconds and ten-thousandths of a degree: far finer than the robot's 8-bit sensors.
-    s += fmt::format("{:.6f}", p.time(r));
+    s += fmt::format("{:.{}f}", p.time(r), digits);
     for (double q : p.row(r)) s += fmt::format(",{:.4f}", q / kDeg);
     for (std::size_t l = 0; l < nl; ++l)
       if (p.has_stance[l]) s += p.stance[r * nl + l] ? ",1" : ",0";

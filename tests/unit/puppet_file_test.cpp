@@ -95,6 +95,16 @@ TEST_F(PuppetFileTest, WhatTheWriterWritesReadsBackToTheSameTargetsAndStance) {
   EXPECT_EQ(back.line(0), 7);  // five header lines, the header row, then the rows
 }
 
+TEST_F(PuppetFileTest, AFileAtAHighRateReadsBackItsTimes) {
+  auto p = mid_rom_file(model_, 400);
+  p.rate = 50e3;  // a period of 20 us: the times need more than six decimals
+  const auto f = dir_ / "fast.csv";
+  puppet::write_puppet(f, p);
+  const auto back = puppet::load_puppet(f, model_);
+  EXPECT_EQ(back.rate, 50e3);
+  EXPECT_EQ(back.rows(), 400u);
+}
+
 TEST_F(PuppetFileTest, ReadsColumnsInAnyOrderCommentsAndNoStance) {
   auto p = mid_rom_file(model_, 2);
   p.has_stance.assign(6, false);
