@@ -1,8 +1,8 @@
 #pragma once
 // The control pipeline as one object that runs unchanged on every plant (kinematic, Bullet,
-// hardware): gait -> foot targets -> IK -> joint targets (or the joint targets of a puppet file,
-// interpolated at the control rate, with FK of them as foot targets), and on joints where the plant takes
-// valve duties, joint control with the tensioning reflex -> duty cycles. It is made from a
+// hardware): gait -> foot targets -> IK -> joint targets (or a puppet file's joint targets,
+// interpolated at the control rate, with FK of them as the foot targets), and on joints where the
+// plant takes valve duties, joint control with the tensioning reflex -> duty cycles. It is made from a
 // plant's declaration (seam::PlantInterfaces), before any plant is opened, and sees the plant only
 // through Sensors and Commands; which interface each joint gets is decided once, when it is made.
 //

@@ -7,8 +7,8 @@
 
 #include "analysis/gait_metrics.h"
 #include "assemble/controller_run.h"
-#include "assemble/scenario_puppet.h"
 #include "assemble/ik_setup.h"
+#include "assemble/scenario_puppet.h"
 #include "common/atomic_file.h"
 #include "plot/figure.h"
 #include "record/signal_scheme.h"
