@@ -155,9 +155,9 @@ for row in re.findall(r"^\| `(blaberus [^|]*?)` (?:/ `(blaberus [^|]*?)` )?\|", 
         if len(sub) == 2 and sub[1] not in ("solve", "train", "generate", "urdf", "fit", "run", "merge", "keygen", "record", "plan", "check",
                                             "monitor", "valves", "calibrate"):
             sub = sub[:1]
-        # `hw calibrate angles|pressures`: the options are the third level's; check the first.
+        # `hw calibrate angles` / `hw calibrate pressures`: the options are the third level's.
         if sub == ["hw", "calibrate"] and len(words) > 2:
-            sub.append(words[2].split("|")[0])
+            sub.append(words[2])
         h = subprocess.run([exe, *sub, "--help"], capture_output=True, text=True)
         if h.returncode != 0:
             fail(f"'blaberus {' '.join(sub)} --help' exits {h.returncode}")
