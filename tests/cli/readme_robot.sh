@@ -6,7 +6,7 @@
 source "$(dirname "$0")/lib/preamble.bash" "$@"
 block=$(python3 - "$root/README.md" <<'PY'
 import re, sys
-m = re.search(r"\nThe whole day, on one machine[^`]*```sh\n(.*?)\n```", open(sys.argv[1]).read(), re.S)
+m = re.search(r"\nThe whole day, on one machine.*?```sh\n(.*?)\n```", open(sys.argv[1]).read(), re.S)
 print(m.group(1) if m else "")
 PY
 )
