@@ -157,7 +157,7 @@ sys.path.insert(0, os.environ["OPERATOR_LIB"])
 from lab_operator import drive, truth
 exe, scenario, tmp, common = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
 gauge = lambda m: "%.1f" % truth(f"{tmp}/truth.csv")[m.group(1)]  # a protractor to 0.1 deg, a gauge to 0.1 psi
-rc, out = drive([exe, "hw", "calibrate", "angles", scenario, *common, "-o", f"{tmp}/angles.csv", "--only", "RF.cf", "--only", "RF.ft", "--settle", "0.8"],
+rc, out = drive([exe, "hw", "calibrate", "angles", scenario, *common, "-o", f"{tmp}/angles.csv", "--only", "RF.cf", "--only", "RF.ft", "--settle", "0.5"],
                 [(r"(\S+) at its [a-z ]+ reads .*measured angle \[deg\]: ", gauge)])
 assert rc == 0, (rc, out)
 fit = {r["joint"]: r for r in csv.DictReader(l for l in open(f"{tmp}/angles.csv") if not l.startswith("#"))}
@@ -166,7 +166,7 @@ for joint, (b, m) in {"RF.cf": (100.0, 2.5), "RF.ft": (128.0, -2.0)}.items():
     assert abs(got_m - m) <= 0.03 * abs(m) and abs(got_b - b) <= 2.0, (joint, got_b, got_m, out)
     print(f"hw calibrate angles {joint}: b {got_b:.2f} (true {b}), m {got_m:.4f} (true {m})")
 assert fit["LF.gamma"]["b"] == "176.9188" and fit["LF.gamma"]["convention"] == "appendix", fit["LF.gamma"]  # the others kept
-rc, out = drive([exe, "hw", "calibrate", "pressures", scenario, *common, "-o", f"{tmp}/pressures.csv", "--only", "RF.cf", "--settle", "0.8", "--levels", "30,60"],
+rc, out = drive([exe, "hw", "calibrate", "pressures", scenario, *common, "-o", f"{tmp}/pressures.csv", "--only", "RF.cf", "--settle", "0.5", "--levels", "30,60"],
                 [(r"(\S+) held near .* reference gauge \[psi\]: ", gauge)])
 assert rc == 0, (rc, out)
 fit = {r["line"]: r for r in csv.DictReader(l for l in open(f"{tmp}/pressures.csv") if not l.startswith("#"))}
