@@ -1,7 +1,6 @@
 #include "assemble/hardware_session.h"
 
 #include <cmath>
-#include <limits>
 
 #include "assemble/hardware_rig.h"
 #include "assemble/scenario_pneumatics.h"
@@ -24,13 +23,11 @@ HardwareSession::HardwareSession(const dsl::LoadedScenario& loaded, const model:
   auto setup = hardware_setup(loaded, model, *pm_);
   setup.options.stop_on_implausible = o.stop_on_implausible;
   setup.options.dry_run = false;  // a tool's pulses are its purpose; hw check and monitor send nothing but closed valves
-  if (!o.soft_limits)
-    for (auto& j : setup.options.guard.joints) j.min = -std::numeric_limits<double>::infinity(), j.max = std::numeric_limits<double>::infinity();
   auto board = hardware_board(loaded, setup);
   plant_ = std::make_unique<hardware::HardwarePlant>(seam::layout_of(model), std::move(setup.map), std::move(*setup.calibration), std::move(board),
                                                      setup.options);
+  plant_->set_soft_limits(o.soft_limits);  // the guard's own switch, as the air ramp uses it
   realtime_warning_ = plant_->open();
-  duties_.assign(static_cast<std::size_t>(model.valve_count()), 0.0);
   plant_->read(sensors_);
 }
 

@@ -37,7 +37,7 @@ class HardwareSession {
   const pneumatics::PneumaticModel& pneumatics() const { return *pm_; }
   const seam::Sensors& sensors() const { return sensors_; }
   const std::string& realtime_warning() const { return realtime_warning_; }
-  int valve_count() const { return static_cast<int>(duties_.size()); }
+  int valve_count() const { return plant_->layout().valve_count(); }
   double period() const;    // [s]
   double seconds() const;   // session time [s]
 
@@ -58,7 +58,6 @@ class HardwareSession {
   std::unique_ptr<hardware::HardwarePlant> plant_;
   seam::Sensors sensors_;
   seam::Commands commands_;
-  std::vector<double> duties_;
   std::string realtime_warning_;
   const std::atomic<bool>* stop_ = nullptr;
   bool interrupted_ = false;
