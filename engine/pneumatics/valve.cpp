@@ -13,6 +13,15 @@ double effective_duty(double duty, const ValveTiming& t) {
   return std::min(1.0, (on - t.open_delay + t.close_delay) / t.period);
 }
 
+double duty_for_effective(double effective, const ValveTiming& t) {
+  if (!(effective > 0.0)) return 0.0;
+  if (effective >= 1.0) return 1.0;
+  const double smallest = std::min(1.0, t.close_delay / t.period);
+  const double just_open = std::min(1.0, (t.open_delay + 1e-9) / t.period);
+  if (effective < smallest) return effective < 0.5 * smallest ? 0.0 : just_open;
+  return std::clamp((effective * t.period + t.open_delay - t.close_delay) / t.period, just_open, 1.0);
+}
+
 bool pwm_command(double duty, double period, double t) {
   if (duty <= 0.0) return false;
   if (duty >= 1.0) return true;

@@ -19,6 +19,11 @@ struct ValveTiming {
 // opening delay, else (duty * period - open_delay + close_delay) / period, at most 1.
 double effective_duty(double duty, const ValveTiming& t);
 
+// The inverse: the commanded duty that opens the valve for `effective` of the period. Below the
+// smallest opening the delays allow (a command just past the opening delay stays open for
+// close_delay / period) it rounds to closed or to that smallest opening, whichever is nearer.
+double duty_for_effective(double effective, const ValveTiming& t);
+
 // Whether the PWM command is "open" at time t (periods start at t = 0).
 bool pwm_command(double duty, double period, double t);
 
