@@ -29,7 +29,7 @@ set_tests_properties(cli.readme_examples cli.figure_audit PROPERTIES COST 10000 
 # takes both cores, so neither shares the machine with another test.
 set_tests_properties(cli.hardware_hil cli.hardware_faults cli.hardware_tools cli.readme_robot PROPERTIES PROCESSORS 2 LABELS hardware)
 # A puppet file recorded on Bullet and played through the board emulator: the same, both cores.
-set_tests_properties(cli.puppet_hil PROPERTIES PROCESSORS 2 LABELS hardware)
+set_tests_properties(cli.puppet_hil cli.stance_control PROPERTIES PROCESSORS 2 LABELS hardware)
 # The one-node Slurm tests exit 77 where slurmd cannot start (never under CI=true: a failure there).
 set_tests_properties(cli.study_slurm cli.slurm_local_selftest PROPERTIES SKIP_RETURN_CODE 77 LABELS cluster)
 

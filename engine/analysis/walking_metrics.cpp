@@ -204,6 +204,15 @@ json forward_velocity(const WalkingTrace& tr, const Window& w) {
   const double v = (x1 - x0) / (w.t1 - w.t0);
   e["in_per_s"] = num(v / kIn);
   e["m_per_s"] = num(v);
+  // Slip (seed 10.6): the body's speed over the speed the gait moves its stance feet at.
+  if (tr.stance_speed.size() == tr.t.size()) {
+    Stats stroke;
+    for (std::size_t k = w.first; k <= w.last && k < tr.stance_speed.size(); ++k) stroke.add(tr.stance_speed[k]);
+    if (stroke.n > 0 && stroke.mean() > 0) {
+      e["stroke_speed_in_per_s"] = num(stroke.mean() / kIn);
+      e["ground_over_stroke"] = num(v / stroke.mean());
+    }
+  }
   return e;
 }
 

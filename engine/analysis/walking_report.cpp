@@ -69,6 +69,10 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
   if (!held) {
     out.push_back(row(m, "forward velocity", "forward_velocity", "in_per_s", "in/s", speed_seed));
     out.push_back(row(m, "forward velocity (SI)", "forward_velocity", "m_per_s", "m/s"));
+    if (at_path(m, {"forward_velocity", "ground_over_stroke"})) {
+      out.push_back(row(m, "stroke speed of the gait", "forward_velocity", "stroke_speed_in_per_s", "in/s"));
+      out.push_back(row(m, "ground speed / stroke speed", "forward_velocity", "ground_over_stroke", "%", "", 100.0));
+    }
   }
   out.push_back(row(m, "whole cycles used", "window", "cycles", "cycles", "", 1.0, "cycles_reason"));
   if (!held) {
@@ -178,6 +182,13 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
   // Standard litres: L at standard conditions (ANR, 20 degC and 100 kPa), said in the name.
   out.push_back(row(m, "air used at standard conditions", "air", "used_std_litres", "L"));
   out.push_back(row(m, "air per second at standard conditions", "air", "std_litres_per_s", "L/s"));
+  if (at_path(m, {"air", "std_litres_per_m"})) out.push_back(row(m, "air per metre walked at standard conditions", "air", "std_litres_per_m", "L/m"));
+  if (const json* sc = at_path(m, {"stance_control"})) {
+    out.push_back({"stance control: joint-ticks short of torque", value_of(*sc, {"torque_shortfall_joint_ticks"}), "", ""});
+    out.push_back({"stance control: share of joint-ticks short of torque", 100 * value_of(*sc, {"torque_shortfall_fraction"}), "%", ""});
+    out.push_back({"stance control: touch-downs", value_of(*sc, {"touchdowns"}), "", ""});
+    out.push_back({"stance control: largest pressure demand step per period", value_of(*sc, {"largest_demand_step_kpa"}), "kPa", "20 (the issue's bound)"});
+  }
   out.push_back(row(m, "real-time factor", "real_time", "factor", ""));
   return out;
 }

@@ -72,6 +72,7 @@ WalkingTrace walking_trace_from_signals(record::MemorySink& memory, const seam::
   // The body: recorded, or held at the origin by a plant that has no world.
   tr.body_pos.assign(n, Eigen::Vector3d::Zero());
   tr.body_rpy.assign(n, Eigen::Vector3d::Zero());
+  if (memory.find(record::kStanceSpeedSignal)) tr.stance_speed = column(memory, record::kStanceSpeedSignal, n);
   if (memory.find(record::kBodySignals[0])) {
     for (int i = 0; i < 3; ++i) {
       const auto p = column(memory, record::kBodySignals[static_cast<std::size_t>(i)], n);

@@ -29,6 +29,7 @@ struct WalkingTrace {
   std::vector<Eigen::Vector3d> body_pos;  // [sample] world position of the body frame's origin (level with the BC joints), m (x forward, z up from the ground)
   std::vector<Eigen::Vector3d> body_rpy;  // [sample] roll, pitch, yaw, rad
   std::vector<ContactEvent> contacts;
+  std::vector<double> stance_speed;  // [sample] m/s the gait moves its stance feet (empty: not recorded)
   // [leg][sample][point] height above the ground of coxa I's end, the CF and the FT joint [m]
   // (analysis/clearance.h); empty: not computed (no ground under the robot).
   std::vector<std::vector<std::array<double, 3>>> clearance;

@@ -65,9 +65,21 @@ void ControllerRun::add_signals(int d) {
     }
     s.stance = registry_.add(record::leg_signal(leg.name, "stance"), "1", d);
     s.pep = registry_.add(record::leg_signal(leg.name, "pep_target"), "m", d);
+    if (controller_->stance_control()) {
+      s.force_control = registry_.add(record::leg_signal(leg.name, "force_control"), "1", d);
+      s.normal_force = registry_.add(record::leg_signal(leg.name, "normal_force"), "N", d);
+    }
     legs_.push_back(s);
   }
   stance_speed_ = registry_.add(record::kStanceSpeedSignal, "m/s", d);
+  if (controller_->stance_control()) {
+    for (int j = 0; j < layout.joint_count(); ++j)
+      for (const char* side : {"p_demand.flexor", "p_demand.extensor"})
+        demand_.push_back(registry_.add(record::joint_signal(layout.joint_name(j), side), "Pa", d));
+    body_height_ = registry_.add("stance_control.body_height", "m", d);
+    body_roll_ = registry_.add("stance_control.body_roll", "rad", d);
+    body_pitch_ = registry_.add("stance_control.body_pitch", "rad", d);
+  }
   rig_->add_signals(registry_, d);
 }
 
@@ -88,6 +100,17 @@ void ControllerRun::set_signals(const seam::Sensors& sensors) {
     registry_.set(s.pep, c.pep_target(static_cast<int>(l)));
   }
   registry_.set(stance_speed_, c.stance_speed());
+  if (const auto* sc = c.stance_control()) {
+    for (std::size_t l = 0; l < legs_.size(); ++l) {
+      registry_.set(legs_[l].force_control, sc->stance_weight(static_cast<int>(l)));
+      registry_.set(legs_[l].normal_force, sc->foot_forces().force[l].dot(sc->body().normal));
+    }
+    for (std::size_t i = 0; i < demand_.size(); ++i) registry_.set(demand_[i], sc->demands()[i]);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    registry_.set(body_height_, sc->body().valid ? sc->body().height : nan);
+    registry_.set(body_roll_, sc->body().valid ? sc->body().roll : nan);
+    registry_.set(body_pitch_, sc->body().valid ? sc->body().pitch : nan);
+  }
   rig_->set_signals(registry_);
 }
 

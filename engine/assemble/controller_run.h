@@ -99,10 +99,14 @@ class ControllerRun {
   record::WriterThread* files_ = nullptr;  // owned by the registry; null without files
   struct LegSignals {
     record::SignalId target[3], foot[3], stance, pep;
+    record::SignalId force_control, normal_force;  // stance control only
   };
   std::vector<record::SignalId> q_, q_des_;
   std::vector<LegSignals> legs_;
   record::SignalId stance_speed_;
+  // Stance control only: the pressure demand per line, the body seen from the stance feet.
+  std::vector<record::SignalId> demand_;
+  record::SignalId body_height_, body_roll_, body_pitch_;
   record::RunFolder* folder_ = nullptr;
   std::unique_ptr<record::EventLog> events_;
   nlohmann::ordered_json faults_ = nlohmann::ordered_json::array();

@@ -38,6 +38,32 @@ std::vector<double> initial_pose(const dsl::LoadedScenario& loaded, const model:
   return q;
 }
 
+control::StanceControlSettings stance_control_settings(const dsl::Scenario& s) {
+  const auto& c = s.stance_control;
+  control::StanceControlSettings o;
+  o.loop.time_constant = c.pressure_loop.time_constant.si;
+  o.loop.feedback = c.pressure_loop.feedback;
+  o.loop.band = c.pressure_loop.band.si;
+  o.loop.deadband = c.pressure_loop.deadband.si;
+  // Switching valves (and the robot's) open for at least their closing delay once opened.
+  o.loop.minimum_pulse = s.backend == dsl::BackendKind::Hardware || s.pneumatics.valve_model == dsl::ValveModelKind::Switching;
+  o.swing = {c.swing.kp.si, c.swing.kd.si, c.swing.stiffness.si};
+  o.stance = {c.stance.kp.si, c.stance.kd.si, c.stance.stiffness.si};
+  o.height_gain = c.posture.height_gain.si;
+  o.height_damping = c.posture.height_damping.si;
+  o.attitude_gain = c.posture.attitude_gain.si;
+  o.attitude_damping = c.posture.attitude_damping.si;
+  o.distribution = {.friction = c.distribution.friction, .min_force = c.distribution.min_force.si};
+  o.blend = c.switching.blend.si;
+  o.max_demand_step = c.switching.max_demand_step.si;
+  o.touchdown_height = c.switching.touchdown_height.si;
+  o.max_gauge = c.max_pressure.si;
+  o.reflex = s.pneumatics.tensioning_reflex;
+  o.velocity_cutoff = s.joint_control.velocity_filter.si;
+  o.gravity = s.dynamics.gravity.si;
+  return o;
+}
+
 control::WalkingControllerSetup walking_controller_setup(const dsl::LoadedScenario& loaded, const model::Model& model, const GaitPlan& plan,
                                                          const pneumatics::PneumaticModel* pneumatics, double control_period,
                                                          const std::vector<double>& pose) {
@@ -59,6 +85,7 @@ control::WalkingControllerSetup walking_controller_setup(const dsl::LoadedScenar
       jc.joint_gains = jc.ground->joint_gains;
     }
     setup.joint_control = control::make_controller(jc, s.pneumatics.tensioning_reflex, *pneumatics, &loaded.sources);
+    if (jc.kind == dsl::JointControlKind::StanceForce) setup.stance_control = stance_control_settings(s);
   }
   setup.hold_pose = s.walking.mode == dsl::WalkingMode::Standing;
   if (setup.hold_pose) setup.hold_q = pose;

@@ -20,6 +20,10 @@ control::WalkingControllerSetup walking_controller_setup(const dsl::LoadedScenar
                                                          const pneumatics::PneumaticModel* pneumatics, double control_period,
                                                          const std::vector<double>& pose);
 
+// The stance controller's settings from the scenario's stance_control block (and the run's valve
+// model, reflex, rate filter and gravity).
+control::StanceControlSettings stance_control_settings(const dsl::Scenario& s);
+
 // The joint angles of walking.initial.pose (model order); empty when the scenario names none.
 std::vector<double> initial_pose(const dsl::LoadedScenario& loaded, const model::Model& model);
 

@@ -39,6 +39,7 @@ double joint_demand(dsl::JointControlKind kind, const Gains& g, const JointDeman
     case dsl::JointControlKind::P: return g.kp * (d.angle - f.q);
     case dsl::JointControlKind::PD: return g.kp * (d.angle - f.q) - g.kd * f.qdot;
     case dsl::JointControlKind::Torque: return g.k_torque * (d.torque - f.torque);
+    case dsl::JointControlKind::StanceForce: return 0.0;  // control/stance_control.h drives its joints through pressure demands
   }
   return 0.0;
 }

@@ -25,7 +25,8 @@ seam::ControllerNeeds WalkingController::needs(const WalkingControllerSetup& set
   const seam::InterfaceSet produces =
       setup.pneumatics ? CommandInterface::Position | CommandInterface::ValveDuty : seam::InterfaceSet(CommandInterface::Position);
   auto n = seam::ControllerNeeds::uniform(kName, plant.layout, produces, seam::JointSensor::Angle);
-  const bool reflex = setup.pneumatics && setup.joint_control.reflex;
+  // The stance controller's pressure loops read both lines everywhere; P/PD only for the reflex.
+  const bool reflex = setup.pneumatics && (setup.joint_control.reflex || setup.joint_control.kind == dsl::JointControlKind::StanceForce);
   for (std::size_t j = 0; j < n.reads.size() && j < plant.accepts.size(); ++j)
     if (reflex && !plant.accepts[j].contains(CommandInterface::Position)) n.reads[j] = n.reads[j] | seam::kLinePressures;
   return n;
@@ -150,6 +151,16 @@ void WalkingController::choose_interfaces(const seam::PlantInterfaces& plant) {
     throw InputError(fmt::format("{}: the pneumatics actuate {} joints, the plant has {}", kName, pm.joint_count(), nj));
   if (static_cast<int>(s_.joint_control.gains.size()) != nj)
     throw InputError(fmt::format("{}: joint control has gains for {} joints, the plant has {}", kName, s_.joint_control.gains.size(), nj));
+  if (s_.joint_control.kind == dsl::JointControlKind::StanceForce) {
+    if (!s_.stance_control) throw InputError(fmt::format("{}: joint_control.kind stance_force without stance_control settings", kName));
+    for (int j = 0; j < nj; ++j)
+      if (mode_[at(j)] != CommandInterface::ValveDuty)
+        throw InputError(fmt::format("joint_control.kind: stance_force drives every joint through its valves, and plant '{}' takes position targets on {}",
+                                     plant.name, plant.layout.joint_name(j)));
+    stance_.emplace(*s_.model, pm, *s_.stance_control, s_.control_dt);
+    gait_stance_.assign(s_.model->legs.size(), 1);
+    return;
+  }
   if (s_.joint_control.kind == dsl::JointControlKind::Torque)
     throw InputError(fmt::format("joint_control.kind: torque control needs a torque demand, and the {} makes joint angle targets "
                                  "(plant '{}' takes valve duties on joint {}); use p or pd",
@@ -207,6 +218,11 @@ void WalkingController::play(double t) {
 }
 
 void WalkingController::drive_valves(const seam::Sensors& sensors, seam::Commands& cmd) {
+  if (stance_) {
+    for (std::size_t l = 0; l < gait_stance_.size(); ++l) gait_stance_[l] = stance(static_cast<int>(l)) ? 1 : 0;
+    stance_->step(sensors, q_target_, gait_stance_, cmd, duties_);
+    return;
+  }
   const auto& pm = *s_.pneumatics;
   const auto& c = s_.joint_control;
   const double t = sensors.time.seconds;

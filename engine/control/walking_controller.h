@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "control/joint_control.h"
+#include "control/stance_control.h"
 #include "control/velocity_estimator.h"
 #include "dsl/gait_config.h"
 #include "gait/cruse.h"
@@ -57,6 +58,9 @@ struct WalkingControllerSetup {
   // Only for plants that take valve duties:
   const pneumatics::PneumaticModel* pneumatics = nullptr;
   ControllerSettings joint_control;  // make_controller(...) (gains per joint, reflex)
+  // joint_control.kind stance_force: pressure loops on every valve joint, force and stiffness
+  // control in stance (control/stance_control.h); needs both line pressures on every joint.
+  std::optional<StanceControlSettings> stance_control;
   bool hold_pose = false;            // standing: no gait, hold `hold_q` (joint targets) instead
   std::vector<double> hold_q;        // [rad] per joint
   // Play this file's joint targets instead of gait -> IK (assemble::scenario_puppet, checked);
@@ -95,6 +99,7 @@ class WalkingController {
   void command_speed(double v);     // [m/s]; InputError for the tripod (its period is fixed)
   std::span<const double> duties() const { return duties_; }  // valve_index order; 0 on position joints
   seam::CommandInterface interface_of(int joint) const { return mode_.at(static_cast<std::size_t>(joint)); }
+  const StanceController* stance_control() const { return stance_ ? &*stance_ : nullptr; }  // kind stance_force on valve joints
 
  private:
   void check_setup(const seam::PlantInterfaces& plant);
@@ -107,6 +112,8 @@ class WalkingController {
   WalkingControllerSetup s_;
   std::unique_ptr<gait::Gait> gait_;
   std::optional<puppet::PuppetPlayback> playback_;
+  std::optional<StanceController> stance_;
+  std::vector<char> gait_stance_;
   double t_ = 0;  // [s] plant time of the last tick
   gait::CruseGait* cruse_ = nullptr;
   std::vector<dsl::TimelineEvent> timeline_;  // sorted by time

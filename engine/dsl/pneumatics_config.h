@@ -48,11 +48,11 @@ struct EnumNames<Flexion> {
   static constexpr std::array names{std::pair{Flexion::Positive, "positive"}, std::pair{Flexion::Negative, "negative"}};
 };
 
-enum class JointControlKind { P, PD, Torque };
+enum class JointControlKind { P, PD, Torque, StanceForce };
 template <>
 struct EnumNames<JointControlKind> {
   static constexpr std::array names{std::pair{JointControlKind::P, "p"}, std::pair{JointControlKind::PD, "pd"},
-                                    std::pair{JointControlKind::Torque, "torque"}};
+                                    std::pair{JointControlKind::Torque, "torque"}, std::pair{JointControlKind::StanceForce, "stance_force"}};
 };
 
 // Sarosi's exponential form, F = (a p + b) exp(c h) + d p h + e p + f, p gauge, h contraction.
@@ -272,7 +272,7 @@ struct JointControlConfig {
   Frequency velocity_filter{25};                  // cutoff of the rate estimator (control/velocity_estimator.h)
   template <class A>
   void visit(A& a) {
-    a.field("kind", kind, "p (the seed) | pd | torque");
+    a.field("kind", kind, "p (the seed) | pd | torque | stance_force (pressure loops, force and stiffness control in stance, settings in stance_control)");
     a.field("gains", gains, "gains of every joint");
     a.field("joint_gains", joint_gains, "per-joint gains, by joint name (RF.cf)");
     a.field("ground", ground, "walking task: the gain set used with ground contact (supported, ground, standing); air walking uses the gains above");

@@ -15,6 +15,7 @@
 #include "dsl/render_config.h"
 #include "dsl/resolve.h"
 #include "dsl/robot_config.h"
+#include "dsl/stance_control_config.h"
 
 namespace blaberus::dsl {
 
@@ -143,6 +144,7 @@ struct Scenario {
   IkValidationTaskConfig ik_validation;
   PneumaticsRunConfig pneumatics;
   JointControlConfig joint_control;
+  StanceControlConfig stance_control;
   ActuatorRigConfig actuator_test_rig;
   ForceMapTaskConfig muscle_force_map;
   JointStepConfig joint_step;
@@ -170,6 +172,7 @@ struct Scenario {
     a.field("ik_validation", ik_validation, "settings of the ik_validation task (the seed's section 3.5)");
     a.field("pneumatics", pneumatics, "how the run simulates the pneumatics (force and valve models, step, reflex)");
     a.field("joint_control", joint_control, "joint controllers: position or torque demand to four valve duties");
+    a.field("stance_control", stance_control, "joint_control.kind stance_force: swing and stance gains, posture, force distribution, the switch, the pressure loops");
     a.field("actuator_test_rig", actuator_test_rig, "settings of the actuator_test_rig task (seed figures 43, 46)");
     a.field("muscle_force_map", muscle_force_map, "settings of the muscle_force_map task (seed figure 42)");
     a.field("joint_step", joint_step, "settings of the joint_step task");

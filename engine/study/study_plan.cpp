@@ -237,7 +237,13 @@ StudyPlan load_study(const fs::path& file, const StudyTweaks& tweaks) {
   }
   if (const Node* m = st.find("metrics")) {
     if (!m->is_seq()) bad(m->loc, "study.metrics", "metrics is a list of metric names as in a run's metrics.json");
-    for (const auto& x : m->items) plan.metrics.push_back(x.scalar);
+    for (std::size_t i = 0; i < m->items.size(); ++i) {
+      const auto& x = m->items[i];
+      // `[a, b: c]` is a map inside the list: a metric name with ": " in it needs quotes.
+      if (!x.is_scalar() || x.scalar.empty())
+        bad(x.loc, fmt::format("study.metrics[{}]", i), "a metric is a name as in a run's metrics.json (quote a name that holds ': ')");
+      plan.metrics.push_back(x.scalar);
+    }
   }
   if (const Node* mv = st.find("max_variants")) {
     const auto [v, unit] = number_and_unit(*mv, "study.max_variants");

@@ -152,9 +152,10 @@ void validate_joint_step(const dsl::LoadedScenario& loaded, const model::Model& 
   const auto pm = assemble::scenario_pneumatics(loaded, model, false);
   const int j = joint_of(loaded, pm);
   (void)control::make_controller(loaded.scenario.joint_control, true, pm, &loaded.sources);
-  if (loaded.scenario.joint_control.kind == dsl::JointControlKind::Torque)
-    throw InputError(dsl::source_of(loaded, "joint_control.kind"), "joint_control.kind", "joint_step steps a desired angle; torque control has no angle demand",
-                     "use p or pd");
+  if (loaded.scenario.joint_control.kind == dsl::JointControlKind::Torque || loaded.scenario.joint_control.kind == dsl::JointControlKind::StanceForce)
+    throw InputError(dsl::source_of(loaded, "joint_control.kind"), "joint_control.kind",
+                     std::string("joint_step steps a desired angle with the seed's duty controllers; ") + dsl::enum_name(loaded.scenario.joint_control.kind) +
+                         " is not one", "use p or pd");
   const auto& cfg = loaded.scenario.joint_step;
   const auto& act = pm.joints[static_cast<std::size_t>(j)];
   for (const auto& [key, a] : {std::pair{"joint_step.from", cfg.from.si}, std::pair{"joint_step.to", cfg.to.si}})

@@ -25,6 +25,7 @@
 #include "tasks/task.h"
 #include "tasks/walking_capacity.h"
 #include "tasks/walking_figures.h"
+#include "record/signal_scheme.h"
 
 namespace blaberus::tasks {
 namespace {
@@ -33,8 +34,25 @@ double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC
 
 }  // namespace
 
+// joint_control.kind stance_force: what the stance controller counted over the run.
+nlohmann::json stance_control_metrics(const control::StanceController& c) {
+  const auto& n = c.counters();
+  const double joint_ticks = static_cast<double>(n.ticks) * static_cast<double>(c.demands().size() / 2);
+  return {{"ticks", n.ticks},
+          {"torque_shortfall_joint_ticks", n.torque_shortfalls},
+          {"torque_shortfall_fraction", joint_ticks > 0 ? static_cast<double>(n.torque_shortfalls) / joint_ticks : 0.0},
+          {"stiffness_shortfall_joint_ticks", n.stiffness_shortfalls},
+          {"touchdowns", n.touchdowns},
+          {"liftoffs", n.liftoffs},
+          {"slew_limited_line_ticks", n.limited_steps},
+          {"largest_demand_step_kpa", n.largest_demand_step / 1e3},
+          {"distribution_unmet_ticks", n.distribution_unmet},
+          {"no_body_estimate_ticks", n.no_body_estimate},
+          {"touchdown_detection", "measured foot height (forward kinematics of the angle readings) against the plane of the other stance feet"}};
+}
+
 const std::vector<std::string>& walking_analysed_signals() {
-  static const std::vector<std::string> keep{"joint.**", "leg.**", "body.*"};  // leg.** keeps leg.*.load for standing
+  static const std::vector<std::string> keep{"joint.**", "leg.**", "body.*", record::kStanceSpeedSignal};  // leg.** keeps leg.*.load for standing
   return keep;
 }
 
@@ -111,6 +129,12 @@ bool run_walking(TaskContext& ctx) {
     metrics["run"]["puppet"] = {{"file", puppet->file().file.string()}, {"source", puppet->file().source}, {"rows", puppet->file().rows()},
                                 {"rate_hz", puppet->file().rate}, {"duration_s", puppet->file().duration()}, {"last_row_held_s", held}};
   rig.add_metrics(metrics);
+  if (const auto* sc = run.controller().stance_control()) metrics["stance_control"] = stance_control_metrics(*sc);
+  // Cost of transport in the robot's own currency: standard litres per metre walked in the window.
+  if (const auto& fv = metrics["forward_velocity"]; fv.value("m_per_s", nlohmann::json()).is_number() && metrics["air"].value("std_litres_per_s", nlohmann::json()).is_number()) {
+    const double v = fv["m_per_s"].get<double>();
+    if (v > 1e-4) metrics["air"]["std_litres_per_m"] = metrics["air"]["std_litres_per_s"].get<double>() / v;
+  }
   // Seed 10.4 while walking on the ground (the standing check is balance.actuator_capacity).
   if (s.walking.mode == dsl::WalkingMode::Ground && rig.robot_dynamics() && rig.pneumatic_model())
     metrics["walking_capacity"] = walking_capacity(model, *rig.robot_dynamics(), *rig.pneumatic_model(), tr, s.dynamics.gravity.si);
