@@ -57,6 +57,7 @@ control::StanceControlSettings stance_control_settings(const dsl::Scenario& s) {
   o.blend = c.switching.blend.si;
   o.max_demand_step = c.switching.max_demand_step.si;
   o.touchdown_height = c.switching.touchdown_height.si;
+  o.touchdown_force = c.switching.touchdown_force.si;
   o.max_gauge = c.max_pressure.si;
   o.reflex = s.pneumatics.tensioning_reflex;
   o.velocity_cutoff = s.joint_control.velocity_filter.si;

@@ -1,7 +1,9 @@
 #include "control/stance_control.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/errors.h"
 #include "control/joint_control.h"
@@ -49,6 +51,7 @@ StanceController::StanceController(const model::Model& model, const pneumatics::
   stiffness_.assign(nj, 0.0);
   have_q_.assign(nj, 0);
   volume_.assign(at(pm.line_count()), 0.0);
+  p_gauge_.assign(at(pm.line_count()), std::numeric_limits<double>::quiet_NaN());
   demand_.assign(at(pm.line_count()), 0.0);
   force_mode_.assign(nl, 0);
   target_stance_.assign(nl, 0);
@@ -71,6 +74,9 @@ void StanceController::measure(const seam::Sensors& sensors, std::span<const dou
     have_q_[at(j)] = a.has_value();
     if (a) q_[at(j)] = *a;  // a dropout keeps the last angle
     qdot_[at(j)] = a ? rates_.update(j, *a, t) : rates_.estimate(j);
+    const auto& js = sensors.joint(j);
+    p_gauge_[2 * at(j)] = js.flexor_pressure ? *js.flexor_pressure - pm_->atmosphere : std::numeric_limits<double>::quiet_NaN();
+    p_gauge_[2 * at(j) + 1] = js.extensor_pressure ? *js.extensor_pressure - pm_->atmosphere : std::numeric_limits<double>::quiet_NaN();
   }
   // The centre of mass: the body's own and each leg's mass at the middle of its points.
   double legs = 0;
@@ -108,6 +114,22 @@ void StanceController::measure(const seam::Sensors& sensors, std::span<const dou
   last_t_ = t;
 }
 
+double StanceController::foot_ground_force(int leg_index, const Eigen::Vector3d& normal) const {
+  const auto& leg = model_->legs[at(leg_index)];
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, ik::kMaxLegDof, 1> tau(leg.dof());
+  for (int k = 0; k < leg.dof(); ++k) {
+    const int j = leg.first_joint + k;
+    const double pf = p_gauge_[2 * at(j)], pe = p_gauge_[2 * at(j) + 1];
+    if (!std::isfinite(pf) || !std::isfinite(pe)) return 0.0;  // a line unread: no estimate this tick
+    tau(k) = pair_model(*pm_, j, q_).torque(pf, pe);
+  }
+  ik::FootDerivatives d;
+  ik::foot_derivatives(leg, std::span<const double>(q_).subspan(at(leg.first_joint), at(leg.dof())), d, false);
+  const Eigen::Matrix3d jjt = d.J * d.J.transpose();
+  const Eigen::Vector3d f = -jjt.ldlt().solve(d.J * tau);  // the ground's force on the foot those torques hold
+  return f.allFinite() ? f.dot(normal) : 0.0;
+}
+
 void StanceController::switch_phases(std::span<const char> gait_stance) {
   const model::Model& m = *model_;
   const double rate = s_.blend > 0 ? dt_ / s_.blend : 1.0;
@@ -117,12 +139,13 @@ void StanceController::switch_phases(std::span<const char> gait_stance) {
       // The ground this foot should meet: the plane through the other force-controlled feet,
       // else the planned one.
       const BodyEstimate& g = body_.valid ? body_ : target_body_;
-      if (g.valid) {
-        const double foot_height = g.normal.dot(feet_[l] - com_) + g.height;
-        if (foot_height <= s_.touchdown_height) {
-          force_mode_[l] = 1;
-          ++n_.touchdowns;
-        }
+      const Eigen::Vector3d up = g.valid ? g.normal : Eigen::Vector3d::UnitZ();
+      const bool by_height = g.valid && g.normal.dot(feet_[l] - com_) + g.height <= s_.touchdown_height;
+      const bool by_force = !by_height && foot_ground_force(static_cast<int>(l), up) >= s_.touchdown_force;
+      if (by_height || by_force) {
+        force_mode_[l] = 1;
+        ++n_.touchdowns;
+        ++(by_height ? n_.touchdowns_by_height : n_.touchdowns_by_force);
       }
     } else if (force_mode_[l] && !commanded) {
       force_mode_[l] = 0;

@@ -16,10 +16,14 @@
 // the measured angles gives height, roll and pitch (no IMU, no ground truth); the target is the same
 // plane through the planned (IK target) feet. The rates are backward differences through a low pass.
 //
-// The switch, per leg: swing -> stance when the gait has put the leg in stance and the foot's
-// measured height above the plane through the other force-controlled stance feet (or, with fewer
-// than three of them, the planned ground under the gait's stance feet) is within
-// `touchdown_height`: touch-down from the measured foot height, never from a contact sensor or the
+// The switch, per leg: swing -> stance when the gait has put the leg in stance and either the
+// foot's measured height above the plane through the other force-controlled stance feet (or, with
+// fewer than three of them, the planned ground under the gait's stance feet) is within
+// `touchdown_height`, or the ground force on the foot that the joint torques imply exceeds
+// `touchdown_force` (the torques from the measured line pressures at the measured angles through
+// the pair model, turned into a foot force by the leg's Jacobian: f = -(J J^T)^-1 J tau). The
+// height alone misses a foot that lands while the body sags or tilts (the plane it is measured
+// against is then wrong); the force alone misses a light touch. Never a contact sensor or the
 // simulator. Stance -> swing on the gait's lift-off. Either way the leg's torque and stiffness
 // demands blend linearly over `blend`, and no line's pressure demand moves more than
 // `max_demand_step` per control period (a slew limit on top of the blend, counted when it acts).
@@ -55,6 +59,7 @@ struct StanceControlSettings {
   double blend = 0.05;              // [s]
   double max_demand_step = 20e3;    // [Pa] per control period
   double touchdown_height = 0.0076; // [m]
+  double touchdown_force = 20;      // [N] ground force on the foot, estimated from the line pressures
   double max_gauge = 0;             // [Pa] highest demand; 0: the supply's
   bool reflex = true;               // the tensioning reflex's minimum as the lowest demand
   double velocity_cutoff = 25;      // [Hz]
@@ -68,6 +73,7 @@ struct StanceControlCounters {
   std::int64_t torque_shortfalls = 0;     // joint-ticks whose torque demand the pair could not meet
   std::int64_t stiffness_shortfalls = 0;  // joint-ticks whose stiffness demand it could not meet
   std::int64_t touchdowns = 0, liftoffs = 0;
+  std::int64_t touchdowns_by_height = 0, touchdowns_by_force = 0;  // which sign saw it first
   std::int64_t limited_steps = 0;         // line-ticks the slew limit cut
   std::int64_t distribution_unmet = 0;    // ticks the stance feet could not give the wanted wrench
   std::int64_t no_body_estimate = 0;      // ticks with fewer than three stance feet to see the body by
@@ -107,7 +113,9 @@ class StanceController {
   PressureLoop loop_;
   VelocityEstimator rates_;
   double mass_ = 0;
-  std::vector<double> q_, qdot_, volume_, demand_, torque_, stiffness_;
+  double foot_ground_force(int leg, const Eigen::Vector3d& normal) const;
+
+  std::vector<double> q_, qdot_, volume_, demand_, torque_, stiffness_, p_gauge_;
   std::vector<char> have_q_, force_mode_, target_stance_;
   std::vector<double> w_;  // per leg, blend weight towards stance
   std::vector<Eigen::Vector3d> feet_, target_feet_;

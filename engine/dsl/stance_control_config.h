@@ -49,6 +49,7 @@ struct SwitchConfig {
   Time blend{0.05};
   Pressure max_demand_step{20e3};
   Length touchdown_height{0.3 * 0.0254};
+  Force touchdown_force{20};
   template <class A>
   void visit(A& a) {
     a.field("blend", blend, "time over which a leg's torque and stiffness demands blend between swing and stance", {.min = "0 s", .max = "1 s"});
@@ -56,6 +57,9 @@ struct SwitchConfig {
     a.field("touchdown_height", touchdown_height,
             "a leg the gait puts in stance goes to force control when its measured foot is this close to the plane of the other stance feet",
             {.min = "0 in", .max = "5 in"});
+    a.field("touchdown_force", touchdown_force,
+            "... or when the ground force on the foot that the line pressures' joint torques imply (through the leg's Jacobian) reaches this",
+            {.min = "0 N", .max = "1000 N"});
   }
 };
 

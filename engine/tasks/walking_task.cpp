@@ -43,12 +43,15 @@ nlohmann::json stance_control_metrics(const control::StanceController& c) {
           {"torque_shortfall_fraction", joint_ticks > 0 ? static_cast<double>(n.torque_shortfalls) / joint_ticks : 0.0},
           {"stiffness_shortfall_joint_ticks", n.stiffness_shortfalls},
           {"touchdowns", n.touchdowns},
+          {"touchdowns_by_height", n.touchdowns_by_height},
+          {"touchdowns_by_force", n.touchdowns_by_force},
           {"liftoffs", n.liftoffs},
           {"slew_limited_line_ticks", n.limited_steps},
           {"largest_demand_step_kpa", n.largest_demand_step / 1e3},
           {"distribution_unmet_ticks", n.distribution_unmet},
           {"no_body_estimate_ticks", n.no_body_estimate},
-          {"touchdown_detection", "measured foot height (forward kinematics of the angle readings) against the plane of the other stance feet"}};
+          {"touchdown_detection", "measured foot height (forward kinematics of the angle readings) against the plane of the other stance feet, "
+                                  "or the foot force the line pressures' joint torques imply"}};
 }
 
 const std::vector<std::string>& walking_analysed_signals() {

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "control/stance_control.h"
+#include "ik/leg_derivatives.h"
 #include "kinematics/forward.h"
 #include "model/pose.h"
 #include "pneumatics_test_robot.h"
@@ -80,6 +81,56 @@ TEST(StanceSwitch, TouchesDownOnTheMeasuredFootAndNeverStepsADemandMoreThan20kPa
   EXPECT_GE(c.counters().liftoffs, 3);
   EXPECT_LE(largest_step, 20e3 + 1e-6);
   EXPECT_LE(c.counters().largest_demand_step, 20e3 + 1e-6);
+}
+
+// A foot that lands while the body sags sits "high" against the planned ground; the line
+// pressures then hold a ground force, and that is seen instead.
+TEST(StanceSwitch, TouchesDownOnTheForceTheLinePressuresImplyWhenTheHeightMissesIt) {
+  Stand s;
+  const StanceControlSettings set;
+  const auto& rm = s.robot.model.legs[1];
+  auto raised = s.q;
+  const auto cf = static_cast<std::size_t>(rm.first_joint + 2);
+  raised[cf] += 0.2;
+  const auto foot_z = [&](const std::vector<double>& q) {
+    return kinematics::foot_position(rm, std::span<const double>(q).subspan(static_cast<std::size_t>(rm.first_joint), 4)).z();
+  };
+  if (foot_z(raised) < foot_z(s.q)) raised[cf] = s.q[cf] - 0.2;
+  // The pressures that hold 60 N of ground force on RM's raised foot.
+  ik::FootDerivatives d;
+  ik::foot_derivatives(rm, std::span<const double>(raised).subspan(static_cast<std::size_t>(rm.first_joint), 4), d, false);
+  const Eigen::VectorXd tau = -d.J.transpose() * Eigen::Vector3d(0, 0, 60.0);
+  std::vector<double> loaded(static_cast<std::size_t>(s.robot.pm.line_count()), 150e3);
+  for (int k = 0; k < rm.dof(); ++k) {
+    const int j = rm.first_joint + k;
+    const auto a = allocate_pair(pair_model(s.robot.pm, j, raised), tau(k), 10.0, PairBox{{0, 0}, {600e3, 600e3}});
+    ASSERT_TRUE(a.torque_met) << s.robot.pm.joints[static_cast<std::size_t>(j)].name;
+    loaded[2 * static_cast<std::size_t>(j)] = a.gauge[0];
+    loaded[2 * static_cast<std::size_t>(j) + 1] = a.gauge[1];
+  }
+  const std::vector<char> gait{0, 1, 0, 0, 0, 0};  // only RM in stance: no plane of other feet, the planned one
+  for (int pass = 0; pass < 2; ++pass) {
+    const bool with_load = pass == 1;
+    StanceController fresh(s.robot.model, s.robot.pm, set, 1e-3);
+    for (int k = 0; k < 20; ++k) {
+      s.t = k * 1e-3;
+      s.sensors.clear();
+      s.sensors.time.seconds = s.t;
+      for (std::size_t j = 0; j < raised.size(); ++j) {
+        auto& js = s.sensors.joint(static_cast<int>(j));
+        js.angle = raised[j];
+        js.flexor_pressure = s.robot.pm.atmosphere + (with_load ? loaded[2 * j] : 150e3);
+        js.extensor_pressure = s.robot.pm.atmosphere + (with_load ? loaded[2 * j + 1] : 150e3);
+      }
+      fresh.step(s.sensors, s.q, gait, s.cmd, s.duties);
+    }
+    if (with_load) {
+      EXPECT_EQ(fresh.counters().touchdowns_by_force, 1);
+      EXPECT_GT(fresh.stance_weight(1), 0.0);
+    } else {
+      EXPECT_EQ(fresh.counters().touchdowns, 0) << "a raised foot whose lines hold no load touched down";
+    }
+  }
 }
 
 TEST(StanceSwitch, TheStanceFeetCarryTheWeight) {
