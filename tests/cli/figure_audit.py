@@ -27,7 +27,7 @@ TRAIN = ["ik_train.max_iterations=10", "ik_train.restarts=1", "ik_train.box.spac
 SETS = {
     "actuator_test_rig": ["actuator_test_rig.duration=0.5s"],
     "air_walking_cruse": WALK, "air_walking_tripod": WALK, "ground_walking_cruse": WALK,
-    "ground_walking_tripod": WALK, "single_leg_air": WALK, "standing": WALK, "step_obstacle": WALK,
+    "ground_walking_tripod": WALK, "single_leg_air": WALK, "standing": WALK, "step_obstacle": WALK, "stance_ground_walking_tripod": WALK,
     # With the animal comparison (seed 9.5) on, so its figures are audited too.
     "supported_walking": WALK + ["output.animal_comparison={}"], "seed_air_walking_cruse": WALK, "seed_air_walking_tripod": WALK,
     "seed_ground_walking_cruse": WALK, "seed_ground_walking_tripod": WALK,
