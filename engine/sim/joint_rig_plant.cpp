@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/errors.h"
 
@@ -16,7 +17,7 @@ JointRigPlant::JointRigPlant(const pneumatics::PneumaticModel& pm, seam::PlantLa
   const auto nj = static_cast<std::size_t>(pm.joint_count());
   if (layout().joint_count() != pm.joint_count())
     throw InputError(fmt::format("joint test stand: the pneumatics drive {} joints, the layout has {}", nj, layout().joint_count()));
-  if (o_.joint < 0 || o_.joint >= pm.joint_count()) throw InputError(fmt::format("joint test stand: no joint {}", o_.joint));
+  if (o_.joint < -1 || o_.joint >= pm.joint_count()) throw InputError(fmt::format("joint test stand: no joint {} (-1: every joint clamped)", o_.joint));
   if (o_.initial_q.size() != nj) throw InputError(fmt::format("joint test stand: {} initial angles for {} joints", o_.initial_q.size(), nj));
   if (!o_.initial_gauge.empty() && o_.initial_gauge.size() != static_cast<std::size_t>(pm.line_count()))
     throw InputError("joint test stand: initial pressures are not one per pressure line");
@@ -32,7 +33,10 @@ void JointRigPlant::do_reset() {
   s_ = pneumatics::initial_state(pm_, q_, o_.initial_gauge);
 }
 
+double JointRigPlant::angle() const { return o_.joint < 0 ? NAN : q_[static_cast<std::size_t>(o_.joint)]; }
+
 double JointRigPlant::pneumatic_torque() {
+  if (o_.joint < 0) return NAN;
   pneumatics::joint_torques(pm_, s_, q_, tau_);
   return tau_[static_cast<std::size_t>(o_.joint)];
 }
@@ -55,6 +59,10 @@ void JointRigPlant::do_write(const seam::Commands& cmd) {
 
 seam::Ticks JointRigPlant::do_advance(seam::Ticks n) {
   const double dt = o_.pneumatic.substep;
+  if (o_.joint < 0) {  // every joint clamped: only the air moves
+    for (seam::Ticks k = 0; k < n; ++k) pneumatics::advance(pm_, o_.pneumatic, s_, q_, qdot_, dt, tau_);
+    return n;
+  }
   const auto j = static_cast<std::size_t>(o_.joint);
   const double lo = pm_.joints[j].rom_min, hi = pm_.joints[j].rom_max;
   // Only the free joint moves (the others' rates stay 0), so qdot_ is the joints' motion.

@@ -3,6 +3,8 @@
 // air and the load, their interlock, and what they refuse.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "pneumatics_test_robot.h"
 #include "seam/run_loop.h"
 #include "sim/joint_rig_plant.h"
@@ -90,6 +92,35 @@ TEST(JointRigPlant, TheFlexorTurnsTheFreeJointItsWayAndTheStopsHold) {
   EXPECT_EQ(*s.joint(0).angle, o.initial_q[0]) << "the other joints are clamped";
   EXPECT_GT(*s.joint(j).flexor_pressure, *s.joint(j).extensor_pressure);
   o.joint = 99;
+  EXPECT_THROW(JointRigPlant(r.pm, seam::layout_of(r.model), o), InputError);
+}
+
+TEST(JointRigPlant, WithNoFreeJointEveryJointStaysWhereItStartsWhileTheLinesFill) {
+  const auto r = test::pneumatic_robot5();
+  const int j = 4;  // RF.cf: its flexor fills, its extensor vents, as above
+  JointRigOptions o;
+  o.joint = -1;
+  o.initial_q = test::mid_rom(r.pm);
+  o.initial_gauge.assign(static_cast<std::size_t>(r.pm.line_count()), 200e3);
+  o.pneumatic = {dsl::ValveModelKind::Averaged, 5e-4};
+  JointRigPlant rig(r.pm, seam::layout_of(r.model), o);
+  EXPECT_TRUE(std::isnan(rig.angle()));
+  EXPECT_TRUE(std::isnan(rig.pneumatic_torque()));
+  seam::RunLoop loop(rig, rig.clock().rate_from_period("control", 1e-2));
+  const auto res = loop.run({.duration = rig.clock().ticks("run", 0.2), .safe_state_at_end = false},
+                            [](const seam::Sensors&, seam::Commands& c) {
+                              for (int k = 0; k < c.joint_count(); ++k) c.set_duties(k, {0, 0, 0, 0});
+                              c.set_duties(j, {1, 0, 0, 1});
+                            });
+  ASSERT_TRUE(res.ok()) << res.summary();
+  seam::Sensors s(rig.layout());
+  rig.read(s);
+  for (int k = 0; k < s.joint_count(); ++k) EXPECT_EQ(*s.joint(k).angle, o.initial_q[static_cast<std::size_t>(k)]) << "joint " << k << " moved";
+  const double atm = r.pm.atmosphere;
+  EXPECT_GT(*s.joint(j).flexor_pressure - atm, 300e3) << "the blocked flexor filled";
+  EXPECT_LT(*s.joint(j).extensor_pressure - atm, 50e3) << "the blocked extensor vented";
+  EXPECT_NEAR(*s.joint(0).flexor_pressure - atm, 200e3, 1e-6) << "a closed, blocked line keeps its pressure";
+  o.joint = -2;
   EXPECT_THROW(JointRigPlant(r.pm, seam::layout_of(r.model), o), InputError);
 }
 
