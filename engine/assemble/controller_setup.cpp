@@ -38,15 +38,21 @@ std::vector<double> initial_pose(const dsl::LoadedScenario& loaded, const model:
   return q;
 }
 
+control::PressureLoopSettings pressure_loop_settings(const dsl::PressureLoopConfig& c, bool minimum_pulse) {
+  control::PressureLoopSettings o;
+  o.time_constant = c.time_constant.si;
+  o.feedback = c.feedback;
+  o.band = c.band.si;
+  o.deadband = c.deadband.si;
+  o.minimum_pulse = minimum_pulse;
+  return o;
+}
+
 control::StanceControlSettings stance_control_settings(const dsl::Scenario& s) {
   const auto& c = s.stance_control;
   control::StanceControlSettings o;
-  o.loop.time_constant = c.pressure_loop.time_constant.si;
-  o.loop.feedback = c.pressure_loop.feedback;
-  o.loop.band = c.pressure_loop.band.si;
-  o.loop.deadband = c.pressure_loop.deadband.si;
   // Switching valves (and the robot's) open for at least their closing delay once opened.
-  o.loop.minimum_pulse = s.backend == dsl::BackendKind::Hardware || s.pneumatics.valve_model == dsl::ValveModelKind::Switching;
+  o.loop = pressure_loop_settings(c.pressure_loop, s.backend == dsl::BackendKind::Hardware || s.pneumatics.valve_model == dsl::ValveModelKind::Switching);
   o.swing = {c.swing.kp.si, c.swing.kd.si, c.swing.stiffness.si};
   o.stance = {c.stance.kp.si, c.stance.kd.si, c.stance.stiffness.si};
   o.height_gain = c.posture.height_gain.si;

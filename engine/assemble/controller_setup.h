@@ -24,6 +24,11 @@ control::WalkingControllerSetup walking_controller_setup(const dsl::LoadedScenar
 // model, reflex, rate filter and gravity).
 control::StanceControlSettings stance_control_settings(const dsl::Scenario& s);
 
+// A pressure loop's settings from a stance_control.pressure_loop block; `minimum_pulse` for
+// valves that, once opened, stay open for at least their closing delay (switching valves, the
+// robot's). What stance_control_settings and the pressure_step task use.
+control::PressureLoopSettings pressure_loop_settings(const dsl::PressureLoopConfig& c, bool minimum_pulse);
+
 // The joint angles of walking.initial.pose (model order); empty when the scenario names none.
 std::vector<double> initial_pose(const dsl::LoadedScenario& loaded, const model::Model& model);
 
