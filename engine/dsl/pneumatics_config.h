@@ -352,4 +352,30 @@ struct JointStepConfig {
   }
 };
 
+// The pressure_step task: one line's pressure loop (control/pressure_loop.h, its settings from
+// stance_control.pressure_loop) on a blocked chamber, steps up and down against the full valve,
+// and sinusoidal demands for its tracking bandwidth. Pressures gauge.
+struct PressureStepConfig {
+  std::string line = "RF.cf.flexor";
+  Pressure from{150e3}, to{250e3};
+  Time step_time{0.1}, duration{0.6};
+  Frequency control_rate{1000.0};
+  std::vector<Frequency> frequencies{{1.0}, {2.0}, {5.0}, {10.0}, {20.0}};
+  Pressure amplitude{25e3};
+  int periods = 2;
+  template <class A>
+  void visit(A& a) {
+    a.field("line", line, "pressure line to step (leg.joint.flexor | leg.joint.extensor, e.g. RF.cf.flexor)");
+    a.field("from", from, "line pressure before the step up (and after the step down), gauge", {.min = "0 kPa", .max = "2000 kPa"});
+    a.field("to", to, "line pressure after the step up (and before the step down), gauge", {.min = "0 kPa", .max = "2000 kPa"});
+    a.field("step_time", step_time, "when each step happens", {.min = "0 s", .max = "100000 s"});
+    a.field("duration", duration, "length of each step run", {.min = "10 ms", .max = "60 s"});
+    a.field("control_rate", control_rate, "rate of the pressure loop (a whole number of pneumatics.substep)", {.min = "1 Hz", .max = "10 kHz"});
+    a.field("frequencies", frequencies, "sinusoidal demands around the middle of from and to, one run each, for the tracking bandwidth",
+            {.min = "0.01 Hz", .max = "1 kHz"});
+    a.field("amplitude", amplitude, "amplitude of the sinusoidal demands", {.min = "0.1 kPa", .max = "1000 kPa"});
+    a.field("periods", periods, "whole periods fitted at each frequency, after one settling period", {.min = "1", .max = "100"});
+  }
+};
+
 }  // namespace blaberus::dsl

@@ -19,13 +19,14 @@
 
 namespace blaberus::dsl {
 
-enum class TaskKind { Workspace, IkGrid, IkTrain, IkValidation, ActuatorTestRig, MuscleForceMap, JointStep, Gait, Walking, TensioningReflex, Pose };
+enum class TaskKind { Workspace, IkGrid, IkTrain, IkValidation, ActuatorTestRig, MuscleForceMap, JointStep, PressureStep, Gait, Walking, TensioningReflex, Pose };
 template <>
 struct EnumNames<TaskKind> {
   static constexpr std::array names{std::pair{TaskKind::Workspace, "workspace"}, std::pair{TaskKind::IkGrid, "ik_grid"},
                                     std::pair{TaskKind::IkTrain, "ik_train"}, std::pair{TaskKind::IkValidation, "ik_validation"},
                                     std::pair{TaskKind::ActuatorTestRig, "actuator_test_rig"},
                                     std::pair{TaskKind::MuscleForceMap, "muscle_force_map"}, std::pair{TaskKind::JointStep, "joint_step"},
+                                    std::pair{TaskKind::PressureStep, "pressure_step"},
                                     std::pair{TaskKind::Gait, "gait"}, std::pair{TaskKind::Walking, "walking"},
                                     std::pair{TaskKind::TensioningReflex, "tensioning_reflex"}, std::pair{TaskKind::Pose, "pose"}};
 };
@@ -148,6 +149,7 @@ struct Scenario {
   ActuatorRigConfig actuator_test_rig;
   ForceMapTaskConfig muscle_force_map;
   JointStepConfig joint_step;
+  PressureStepConfig pressure_step;
   GaitConfig gait;
   DynamicsConfig dynamics;
   WalkingConfig walking;
@@ -161,7 +163,7 @@ struct Scenario {
     a.field("schema_version", schema_version, "scenario language version this file is written for", {.required = true, .min = "1", .max = "1"});
     a.field("name", name, "scenario name (run folders are named after it); default: the file name");
     a.field("description", description, "what the scenario is for");
-    a.field("task", task, "what the scenario does: workspace | ik_grid | ik_train | ik_validation | actuator_test_rig | muscle_force_map | joint_step | gait | walking | tensioning_reflex | pose", {.required = true});
+    a.field("task", task, "what the scenario does: workspace | ik_grid | ik_train | ik_validation | actuator_test_rig | muscle_force_map | joint_step | pressure_step | gait | walking | tensioning_reflex | pose", {.required = true});
     a.field("backend", backend, "where it runs: kinematic | bullet | hardware");
     a.field("seed", seed, "random seed; the same seed gives the same numbers");
     a.field("robot", robot, "the robot: a robot file (robots/robot5.yaml) or its contents", {.required = true});
@@ -176,6 +178,7 @@ struct Scenario {
     a.field("actuator_test_rig", actuator_test_rig, "settings of the actuator_test_rig task (seed figures 43, 46)");
     a.field("muscle_force_map", muscle_force_map, "settings of the muscle_force_map task (seed figure 42)");
     a.field("joint_step", joint_step, "settings of the joint_step task");
+    a.field("pressure_step", pressure_step, "settings of the pressure_step task (a line's pressure loop: steps against the full valve, tracking bandwidth)");
     a.field("gait", gait, "settings of the gait task (foot paths, tripod, Cruse network, kinematic plant)");
     a.field("dynamics", dynamics, "the Bullet plant: physics step, contacts, feet, terrain, ground model, sensors, divergence guard");
     a.field("walking", walking, "settings of the walking task (mode air | supported | ground | standing, duration, initial state)");

@@ -12,7 +12,7 @@ namespace {
 
 RomRequest no_rom(const dsl::Scenario&) { return {}; }
 
-const std::array<TaskEntry, 11> kTasks{{
+const std::array<TaskEntry, 12> kTasks{{
     {dsl::TaskKind::Workspace, [](const dsl::Scenario& s) { return RomRequest{s.workspace.rom, "workspace.rom"}; }, validate_workspace, run_workspace},
     {dsl::TaskKind::IkGrid, [](const dsl::Scenario& s) { return RomRequest{s.ik_grid.rom, "ik_grid.rom"}; }, validate_ik_grid, run_ik_grid},
     {dsl::TaskKind::IkTrain, [](const dsl::Scenario& s) { return RomRequest{s.ik_train.rom, "ik_train.rom"}; }, validate_ik_train, run_ik_train},
@@ -21,6 +21,7 @@ const std::array<TaskEntry, 11> kTasks{{
     {dsl::TaskKind::ActuatorTestRig, no_rom, validate_actuator_rig, run_actuator_rig},
     {dsl::TaskKind::MuscleForceMap, no_rom, validate_force_map, run_force_map},
     {dsl::TaskKind::JointStep, no_rom, validate_joint_step, run_joint_step},
+    {dsl::TaskKind::PressureStep, no_rom, validate_pressure_step, run_pressure_step},
     {dsl::TaskKind::Gait, [](const dsl::Scenario& s) { return RomRequest{s.gait.rom, "gait.rom"}; }, validate_gait, run_gait},
     {dsl::TaskKind::Walking, [](const dsl::Scenario& s) { return RomRequest{s.gait.rom, "gait.rom"}; }, validate_walking, run_walking},
     {dsl::TaskKind::TensioningReflex, [](const dsl::Scenario& s) { return RomRequest{s.gait.rom, "gait.rom"}; }, validate_tensioning_reflex,

@@ -80,5 +80,8 @@ bool run_joint_step(TaskContext& ctx);
 bool run_tensioning_reflex(TaskContext& ctx);
 void validate_tensioning_reflex(const dsl::LoadedScenario& loaded, const model::Model& model);
 void validate_joint_step(const dsl::LoadedScenario& loaded, const model::Model& model);
+// One pressure line's loop on a blocked chamber: steps against the full valve, tracking bandwidth.
+bool run_pressure_step(TaskContext& ctx);
+void validate_pressure_step(const dsl::LoadedScenario& loaded, const model::Model& model);
 
 }  // namespace blaberus::tasks

@@ -37,7 +37,7 @@ SETS = {
                            "ik_grid.boxes.rear.spacing=2in"],
     "ik_train_front": TRAIN, "ik_train_middle": TRAIN, "ik_train_rear": TRAIN,
     "ik_validation": ["ik_validation.samples=48"],
-    "joint_step": [], "muscle_force_map": [],
+    "joint_step": [], "muscle_force_map": [], "pressure_step": [],
     "forward_swing_pose": ["render.at=[]"],  # draws no plotted figure; run so a broken task shows
     "render_workspace_front": WS + ["render.at=[]"], "workspace_front": WS, "workspace_middle": WS,
     "workspace_rear": WS, "workspace_right_legs": WS,
