@@ -77,7 +77,8 @@ TEST(TrackingResponse, MinusThreeDecibelsOfAFirstOrderLowPassIsItsCorner) {
   for (double f : {1.0, 2.0, 5.0, 6.9, 7.1, 10.0, 20.0}) pts.push_back({f, 1.0 / std::hypot(1.0, f / fc), std::atan(f / fc)});
   const auto b = minus_3db(pts);
   ASSERT_EQ(b.where, Bandwidth::Where::Found);
-  EXPECT_NEAR(b.frequency, fc, 0.01);  // -3.01 dB at the corner: within the interpolation
+  // Exactly -3 dB (not the corner's -3.01) where 1 + (f / fc)^2 = 10^0.3.
+  EXPECT_NEAR(b.frequency, fc * std::sqrt(std::pow(10.0, 0.3) - 1.0), 1e-3);
   // Never down 3 dB, or already down at the first point.
   EXPECT_EQ(minus_3db({{1, 0.99, 0}, {20, 0.8, 0}}).where, Bandwidth::Where::AboveHighest);
   EXPECT_EQ(minus_3db({{1, 0.5, 0}, {20, 0.1, 0}}).where, Bandwidth::Where::BelowLowest);
