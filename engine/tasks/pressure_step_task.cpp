@@ -159,7 +159,7 @@ void validate_pressure_step(const dsl::LoadedScenario& loaded, const model::Mode
                      fmt::format("{:g} +- {:g} kPa leaves 0..{:g} kPa gauge (atmosphere .. the supply)", mid / 1e3, amp / 1e3, supply / 1e3),
                      "a smaller amplitude, or from and to further inside that range");
   const auto f = sorted_frequencies(cfg);
-  if (f.empty()) throw InputError(where("pressure_step.frequencies"), "pressure_step.frequencies", "no frequency to measure the bandwidth at", "e.g. [1, 2, 5, 10, 20 Hz]");
+  if (f.empty()) throw InputError(where("pressure_step.frequencies"), "pressure_step.frequencies", "no frequency to measure the bandwidth at", "e.g. [1 Hz, 2 Hz, 5 Hz, 10 Hz, 20 Hz]");
   for (std::size_t i = 0; i < f.size(); ++i) {
     if (i > 0 && f[i] == f[i - 1])
       throw InputError(where("pressure_step.frequencies"), "pressure_step.frequencies", fmt::format("{:g} Hz is listed twice", f[i]));
