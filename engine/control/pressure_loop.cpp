@@ -38,8 +38,11 @@ std::array<double, 2> PressureLoop::duties(double demand, double demand_rate, co
     const double T = pm.temperature;
     const double full = error > 0 ? pneumatics::mass_flow(pm.flow, pm.supply.regulator_absolute, T, ahead.pressure, T)
                                    : pneumatics::mass_flow(pm.flow, ahead.pressure, T, pm.atmosphere, T);
-    const double pulse = full * pm.polytropic_exponent * pneumatics::kGasConstantAir * T / std::max(line.volume, 1e-9) * pm.timing.close_delay;
-    if (std::abs(error) < 0.5 * pulse) return {0.0, 0.0};
+    const double full_rate = full * pm.polytropic_exponent * pneumatics::kGasConstantAir * T / std::max(line.volume, 1e-9);
+    // A valve already flowing the error's way (the line moving at a quarter of the full rate or
+    // more) is not opened afresh: the lead has taken its closing delay into account.
+    const bool flowing = std::isfinite(line.pressure_rate) && line.pressure_rate * error > 0.25 * full_rate * std::abs(error);
+    if (!flowing && std::abs(error) < 0.5 * full_rate * pm.timing.close_delay) return {0.0, 0.0};
   }
   double open = s_.feed_forward ? feed_forward(demand, demand_rate, ahead) : 0.0;
   // Never against the error: a falling demand ahead of a falling volume must not open the inlet.

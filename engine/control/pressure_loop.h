@@ -31,7 +31,8 @@ struct PressureLoopSettings {
   double lead = -1;  // [s]
   // Switching valves: a valve that opens at all stays open for at least its closing delay, so the
   // smallest pulse moves the line by its full-flow rate times that delay. The loop opens a valve
-  // only when that pulse lands nearer the demand than no pulse (|error| > half the pulse).
+  // only when that pulse lands nearer the demand than no pulse (|error| > half the pulse), unless
+  // the line is already moving the error's way at a quarter of the full rate (its valve is open).
   bool minimum_pulse = false;
 };
 
