@@ -39,7 +39,7 @@ double volume_rate(const pneumatics::PneumaticModel& pm, const pneumatics::Press
 }  // namespace
 
 StanceController::StanceController(const model::Model& model, const pneumatics::PneumaticModel& pm, StanceControlSettings s, double control_dt)
-    : model_(&model), pm_(&pm), s_(s), dt_(control_dt), loop_(pm, s.loop), rates_(model.joint_count(), s.velocity_cutoff) {
+    : model_(&model), pm_(&pm), s_(s), dt_(control_dt), loop_(pm, s.loop), rates_(model.joint_count(), s.velocity_cutoff), pressure_rates_(pm.line_count(), s.velocity_cutoff) {
   if (!(control_dt > 0)) throw InputError("stance control: the control period must be positive");
   if (pm.joint_count() != model.joint_count()) throw InputError("stance control: the pneumatics and the model have different joints");
   const std::size_t nj = at(model.joint_count()), nl = model.legs.size();
@@ -52,8 +52,6 @@ StanceController::StanceController(const model::Model& model, const pneumatics::
   have_q_.assign(nj, 0);
   volume_.assign(at(pm.line_count()), 0.0);
   p_gauge_.assign(at(pm.line_count()), std::numeric_limits<double>::quiet_NaN());
-  p_last_.assign(at(pm.line_count()), std::numeric_limits<double>::quiet_NaN());
-  p_rate_.assign(at(pm.line_count()), 0.0);
   demand_.assign(at(pm.line_count()), 0.0);
   force_mode_.assign(nl, 0);
   target_stance_.assign(nl, 0);
@@ -204,7 +202,6 @@ void StanceController::step(const seam::Sensors& sensors, std::span<const double
   for (int l = 0; l < static_cast<int>(m.legs.size()); ++l) leg_demands(l, q_target);
 
   const double atm = pm.atmosphere;
-  const double rate_gain = 1.0 - std::exp(-2.0 * M_PI * s_.velocity_cutoff * dt_);
   for (int j = 0; j < m.joint_count(); ++j) {
     const seam::JointSensors& js = sensors.joint(j);
     std::array<double, seam::kValvesPerJoint> d{};
@@ -230,16 +227,10 @@ void StanceController::step(const seam::Sensors& sensors, std::span<const double
         if (step != a.gauge[r] - demand) ++n_.limited_steps;
         n_.largest_demand_step = std::max(n_.largest_demand_step, std::abs(step));
         demand += step;
-        if (!p_read[r]) {  // no reading: this line's valves stay closed, its rate starts again
-          p_last_[line] = std::numeric_limits<double>::quiet_NaN();
-          continue;
-        }
+        if (!p_read[r]) continue;  // no reading: this line's valves stay closed
         const auto& pl = pm.lines[line];
-        // The line's pressure rate from successive readings, through the joints' low pass: the
-        // loop's lead over the valves' closing delay needs it.
-        if (std::isfinite(p_last_[line])) p_rate_[line] += rate_gain * ((*p_read[r] - p_last_[line]) / dt_ - p_rate_[line]);
-        p_last_[line] = *p_read[r];
-        const LineReading reading{*p_read[r], pneumatics::line_volume(pm, pl, q_.data()), volume_rate(pm, pl, q_.data(), qdot_.data()), p_rate_[line]};
+        const double p_rate = pressure_rates_.update(static_cast<int>(line), *p_read[r], sensors.time.seconds);
+        const LineReading reading{*p_read[r], pneumatics::line_volume(pm, pl, q_.data()), volume_rate(pm, pl, q_.data(), qdot_.data()), p_rate};
         const auto io = loop_.duties(demand + atm, step / dt_, reading);
         d[2 * r] = io[0];
         d[2 * r + 1] = io[1];

@@ -112,11 +112,11 @@ class StanceController {
   double dt_;
   PressureLoop loop_;
   VelocityEstimator rates_;
+  VelocityEstimator pressure_rates_;  // per line [Pa/s], from successive readings (the loop's lead needs them)
   double mass_ = 0;
   double foot_ground_force(int leg, const Eigen::Vector3d& normal) const;
 
   std::vector<double> q_, qdot_, volume_, demand_, torque_, stiffness_, p_gauge_;
-  std::vector<double> p_last_, p_rate_;  // per line: last reading [Pa, absolute] (NaN: none yet), its filtered rate [Pa/s]
   std::vector<char> have_q_, force_mode_, target_stance_;
   std::vector<double> w_;  // per leg, blend weight towards stance
   std::vector<Eigen::Vector3d> feet_, target_feet_;
