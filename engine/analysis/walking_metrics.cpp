@@ -195,6 +195,23 @@ std::vector<std::pair<double, double>> cycle_spans(const WalkingTrace& tr, const
   return s;
 }
 
+// Mean backward speed [m/s] of the feet in commanded stance and on the ground (every foot when no
+// contact was recorded), in the body frame, by central differences; NaN without samples.
+double stance_feet_speed(const WalkingTrace& tr, const Window& w) {
+  Stats s;
+  for (std::size_t l = 0; l < tr.foot.size() && l < tr.stance.size(); ++l) {
+    const auto& f = tr.foot[l];
+    const bool contact = l < tr.foot_contact.size() && tr.foot_contact[l].size() == tr.t.size();
+    if (f.size() != tr.t.size() || tr.stance[l].size() != tr.t.size()) continue;
+    for (std::size_t k = std::max<std::size_t>(w.first, 1); k + 1 <= w.last && k + 1 < f.size(); ++k) {
+      if (!tr.stance[l][k] || (contact && !tr.foot_contact[l][k])) continue;
+      const double dt = tr.t[k + 1] - tr.t[k - 1];
+      if (dt > 0) s.add(-(f[k + 1].x() - f[k - 1].x()) / dt);
+    }
+  }
+  return s.mean();
+}
+
 json forward_velocity(const WalkingTrace& tr, const Window& w) {
   json e = {{"in_per_s", nullptr}, {"m_per_s", nullptr}, {"cycles", w.has_cycles() ? json(w.cycles) : json(nullptr)}};
   if (auto r = body_window_reason(tr, w, tr.body_pos, "body_pos"); !r.empty()) return with_reason(e, r);
@@ -211,6 +228,15 @@ json forward_velocity(const WalkingTrace& tr, const Window& w) {
     if (stroke.n > 0 && stroke.mean() > 0) {
       e["stroke_speed_in_per_s"] = num(stroke.mean() / kIn);
       e["ground_over_stroke"] = num(v / stroke.mean());
+      // Where the stroke goes: ground / stroke = (legs' stroke / planned) x (ground / legs'
+      // stroke). The legs' stroke is how fast the feet on the ground really move back in the
+      // body frame (measured angles' forward kinematics); what of it the body does not get is slip.
+      const double feet = stance_feet_speed(tr, w);
+      if (std::isfinite(feet) && feet > 0) {
+        e["stance_feet_speed_in_per_s"] = num(feet / kIn);
+        e["feet_over_stroke"] = num(feet / stroke.mean());
+        e["ground_over_feet"] = num(v / feet);
+      }
     }
   }
   return e;

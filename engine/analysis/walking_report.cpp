@@ -73,6 +73,11 @@ std::vector<record::Metric> walking_report_metrics(const json& m, bool per_joint
       out.push_back(row(m, "stroke speed of the gait", "forward_velocity", "stroke_speed_in_per_s", "in/s"));
       out.push_back(row(m, "ground speed / stroke speed", "forward_velocity", "ground_over_stroke", "%", "", 100.0));
     }
+    if (at_path(m, {"forward_velocity", "ground_over_feet"})) {
+      out.push_back(row(m, "stance feet speed in the body frame", "forward_velocity", "stance_feet_speed_in_per_s", "in/s"));
+      out.push_back(row(m, "stance feet speed / stroke speed", "forward_velocity", "feet_over_stroke", "%", "", 100.0));
+      out.push_back(row(m, "ground speed / stance feet speed", "forward_velocity", "ground_over_feet", "%", "", 100.0));
+    }
   }
   out.push_back(row(m, "whole cycles used", "window", "cycles", "cycles", "", 1.0, "cycles_reason"));
   if (!held) {

@@ -105,6 +105,31 @@ TEST(WalkingMetrics, SpeedAndBounceOfAKnownBody) {
   EXPECT_NEAR(m["real_time"]["factor"].get<double>(), 2.0, 1e-12);
 }
 
+// Slip split in two: the gait asks 3 v of the feet, the feet on the ground move back at 2 v in the
+// body frame (the rest is the legs' tracking lag), the body makes v of it (the rest is slip). A
+// foot in stance but off the ground (its swing-like samples here move forward) must not count.
+TEST(WalkingMetrics, GroundSpeedSplitsIntoTheLegsStrokeAndTraction) {
+  auto tr = synthetic(0.5 + 4 * kPeriod);
+  tr.stance_speed.assign(tr.t.size(), 3 * kSpeed);
+  for (std::size_t l = 0; l < 6; ++l)
+    for (std::size_t k = 0; k < tr.t.size(); ++k) {
+      const bool on_ground = tr.stance[l][k] && tr.foot_contact[l][k];
+      tr.foot[l][k].x() = (on_ground ? -2 : 5) * kSpeed * tr.t[k];
+    }
+  // Central differences straddle the contact edges; make the edges' neighbours agree.
+  const auto was = tr.foot_contact;
+  for (std::size_t l = 0; l < 6; ++l)
+    for (std::size_t k = 1; k + 1 < tr.t.size(); ++k)
+      if (!(tr.stance[l][k - 1] && was[l][k - 1] && tr.stance[l][k + 1] && was[l][k + 1])) tr.foot_contact[l][k] = 0;
+  const auto m = walking_metrics(tr);
+  const auto& f = m["forward_velocity"];
+  ASSERT_TRUE(f.contains("ground_over_feet")) << f.dump();
+  EXPECT_NEAR(f["ground_over_stroke"].get<double>(), 1.0 / 3.0, 1e-9);
+  EXPECT_NEAR(f["stance_feet_speed_in_per_s"].get<double>(), 2 * 7.32, 1e-9);
+  EXPECT_NEAR(f["feet_over_stroke"].get<double>(), 2.0 / 3.0, 1e-9);
+  EXPECT_NEAR(f["ground_over_feet"].get<double>(), 0.5, 1e-9);
+}
+
 TEST(WalkingMetrics, WindowHoldsOnlyWholeCycles) {
   // 3.5 cycles after settle; in the last half cycle the body lurches 1 m forward and drops 5 cm.
   auto tr = synthetic(0.5 + 3.5 * kPeriod);
