@@ -39,6 +39,8 @@ struct Figure {
   LegendPlace legend_place = LegendPlace::Outside;
   // Named y ticks instead of numbers (rows of a footfall diagram: {6, "RF"}, ..., {1, "LR"}).
   std::vector<std::pair<double, std::string>> ytick_labels;
+  // Named x ticks (categories of a study: {0, "tripod, flat"}, {1, "tripod, step"}, ...).
+  std::vector<std::pair<double, std::string>> xtick_labels;
   int width_px = 1000, height_px = 750;
   double font_scale = 1.0;  // text size relative to the default for this size
 };

@@ -140,21 +140,25 @@ Ticks y_ticks(const Range& r, int target) {
   return t;
 }
 
-// Named ticks replace the numbers (footfall rows); the grid keeps to them.
-Ticks named_ticks(const Figure& f) {
+// Named ticks replace the numbers (footfall rows, categories); the grid keeps to them.
+Ticks named_ticks(const std::vector<std::pair<double, std::string>>& named) {
   Ticks t;
   t.minor = 1;
   double step = 0.0;
-  for (std::size_t i = 0; i < f.ytick_labels.size(); ++i) {
-    t.at.push_back(f.ytick_labels[i].first);
-    t.labels.push_back(f.ytick_labels[i].second);
+  for (std::size_t i = 0; i < named.size(); ++i) {
+    t.at.push_back(named[i].first);
+    t.labels.push_back(named[i].second);
     if (i > 0) {
-      const double d = std::abs(f.ytick_labels[i].first - f.ytick_labels[i - 1].first);
+      const double d = std::abs(named[i].first - named[i - 1].first);
       if (d > 0 && (step == 0.0 || d < step)) step = d;
     }
   }
   t.step = step > 0 ? step : 1.0;
   return t;
+}
+
+Ticks x_ticks(const Panel& p, double length_mm, const Style& st) {
+  return p.fig->xtick_labels.empty() ? make_ticks(p.x, tick_target(length_mm, 7.0, st)) : named_ticks(p.fig->xtick_labels);
 }
 
 std::vector<Panel> layout(const Page& page, const Style& st, double& ylabel_mm) {
@@ -194,7 +198,7 @@ std::vector<Panel> layout(const Page& page, const Style& st, double& ylabel_mm) 
   for (int pass = 0; pass < 2; ++pass) {
     double decorations = title_band;
     for (Panel& p : panels) {
-      p.xt = make_ticks(p.x, tick_target(0.8 * page_w, 7.0, st));
+      p.xt = x_ticks(p, 0.8 * page_w, st);
       const bool label_row = !p.fig->xlabel.empty() || p.xt.exponent != 0;
       p.bottom =
           p.x_numbers ? gap + num_h + (label_row ? 0.35 * em + em : 0.0) + 0.4 * em : 0.8 * em;
@@ -205,7 +209,7 @@ std::vector<Panel> layout(const Page& page, const Style& st, double& ylabel_mm) 
     area_h = std::max(1.0, (page_h - decorations) / static_cast<double>(panels.size()));
     // About one labelled y tick per 3 em: at least three on a short stacked panel.
     for (Panel& p : panels)
-      p.yt = p.fig->ytick_labels.empty() ? y_ticks(p.y, tick_target(area_h, 3.0, st)) : named_ticks(*p.fig);
+      p.yt = p.fig->ytick_labels.empty() ? y_ticks(p.y, tick_target(area_h, 3.0, st)) : named_ticks(p.fig->ytick_labels);
   }
   // Horizontal: the left margin fits the widest y numbers of any panel, so axes line up.
   bool any_ylabel = false;
@@ -223,7 +227,7 @@ std::vector<Panel> layout(const Page& page, const Style& st, double& ylabel_mm) 
       right = std::max(right, legend_size(*p.fig, st).first + (kLegendInset + 0.8) * em);
   for (int pass = 0; pass < 2; ++pass) {
     for (Panel& p : panels) {
-      p.xt = make_ticks(p.x, tick_target(page_w - left - right, 7.0, st));
+      p.xt = x_ticks(p, page_w - left - right, st);
       if (!p.xt.labels.empty() && p.xt.at.back() > p.x.hi - 0.02 * p.x.span())
         right = std::max(right, 0.5 * widest(p.xt, num_h) + 0.3 * em);
     }
@@ -236,7 +240,7 @@ std::vector<Panel> layout(const Page& page, const Style& st, double& ylabel_mm) 
     p.h = area_h;
     if (p.fig->equal_aspect) {
       fit_equal_aspect(p.x, p.y, p.x_fixed, p.y_fixed, p.w, p.h);
-      p.xt = make_ticks(p.x, tick_target(p.w, 7.0, st));
+      p.xt = x_ticks(p, p.w, st);
       if (p.fig->ytick_labels.empty()) p.yt = y_ticks(p.y, tick_target(p.h, 3.0, st));
     }
     p.x0 = left + 0.5 * (area_w - p.w);  // an area shrunk for equal aspect stays centred
@@ -471,6 +475,7 @@ nlohmann::json describe_page(const Page& page) {
                      {"x_numbers", p.x_numbers},
                      {"ylabel", f.ylabel},
                      {"named_yticks", !f.ytick_labels.empty()},
+                     {"named_xticks", !f.xtick_labels.empty()},
                      {"xticks", p.xt.at.size()},
                      {"yticks", p.yt.at.size()},
                      {"plot_mm", {p.x0, p.y0, p.w, p.h}},

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -205,8 +206,8 @@ StudyPlan load_study(const fs::path& file, const StudyTweaks& tweaks) {
     plan.seed = static_cast<std::uint64_t>(v);
   }
   const Node& st = need(root, "study", "study");
-  if (!st.is_map()) bad(st.loc, "study", "study is a map: base, set, vary, combine, metrics, max_variants");
-  only_keys(st, "study", {"base", "set", "vary", "combine", "metrics", "max_variants"});
+  if (!st.is_map()) bad(st.loc, "study", "study is a map: base, set, vary, combine, metrics, figures, max_variants");
+  only_keys(st, "study", {"base", "set", "vary", "combine", "metrics", "figures", "max_variants"});
 
   const Node& base = need(st, "base", "study");
   if (!base.is_scalar() || base.scalar.empty()) bad(base.loc, "study.base", "base is the scenario file every variant starts from");
@@ -269,6 +270,21 @@ StudyPlan load_study(const fs::path& file, const StudyTweaks& tweaks) {
       if (seen.insert(s.key).second) plan.swept_keys.push_back(s.key);
       else bad(s.loc, s.key, "the key '" + s.key + "' is varied twice");
   for (const auto& k : plan.swept_keys) plan.seed_swept = plan.seed_swept || k == "seed";
+  if (const Node* f = st.find("figures")) {
+    if (!f->is_map()) bad(f->loc, "study.figures", "figures is a map: {x: [swept keys]}");
+    only_keys(*f, "study.figures", {"x"});
+    if (const Node* x = f->find("x")) {
+      const std::vector<Node> one{*x};
+      for (const auto& k : x->is_seq() ? x->items : one) {
+        if (!k.is_scalar() || k.scalar.empty()) bad(k.loc, "study.figures.x", "x is a list of swept keys");
+        if (std::find(plan.swept_keys.begin(), plan.swept_keys.end(), k.scalar) == plan.swept_keys.end())
+          bad(k.loc, "study.figures.x", "'" + k.scalar + "' is not a swept key", "the swept keys are the vary axes' keys");
+        if (std::find(plan.figure_x.begin(), plan.figure_x.end(), k.scalar) != plan.figure_x.end())
+          bad(k.loc, "study.figures.x", "'" + k.scalar + "' is named twice");
+        plan.figure_x.push_back(k.scalar);
+      }
+    }
+  }
 
   std::vector<std::vector<Setting>> combos;
   if (axes.empty()) {

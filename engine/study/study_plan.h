@@ -14,6 +14,7 @@
 //       - {random: {samples: 4, keys: {robot.pneumatics.supply.regulator_pressure_gauge: {min: 60 psi, max: 90 psi}}}}
 //     combine: grid            # or zip: the axes side by side, all of one length
 //     metrics: [forward velocity, RF mean foot position error]
+//     figures: {x: [gait.generator, dynamics.terrain.kind]}   # categories on x, the rest as series
 //     max_variants: 100        # more needs --yes
 //
 // Every variant gets an id from its values alone (the same values, the same id: resuming and
@@ -54,6 +55,9 @@ struct StudyPlan {
   std::vector<Setting> common;  // study.set, applied before every variant's own settings
   std::vector<std::string> swept_keys;
   std::vector<std::string> metrics;
+  // study.figures.x: the swept keys whose combinations are the figures' x categories (the others
+  // become the series); empty: the first swept key on x (as categories when not numeric).
+  std::vector<std::string> figure_x;
   int max_variants = 100;
   SourceLoc limit_loc;          // where max_variants (or else vary) was written
   std::vector<Variant> variants;

@@ -13,17 +13,14 @@
 #include "common/atomic_file.h"
 #include "common/errors.h"
 #include "plot/figure.h"
+#include "study/study_figures.h"
 #include "render/image.h"
 
 namespace blaberus::study {
 namespace fs = std::filesystem;
 namespace {
 
-struct Row {
-  const Variant* v = nullptr;
-  VariantOutcome outcome;
-  std::vector<std::optional<double>> values;  // per chosen metric
-};
+using Row = SummaryRow;
 
 nlohmann::json read_metrics(const fs::path& dir) {
   std::ifstream in(dir / "metrics.json");
@@ -56,51 +53,10 @@ std::string safe_name(const std::string& s) {
 
 void write_figures(const StudyPlan& plan, const StudyLayout& layout, const std::vector<Row>& rows, const std::vector<std::string>& units) {
   if (plan.swept_keys.empty() || plan.metrics.empty() || rows.empty()) return;
-  const std::string xkey = plan.swept_keys.front();
   std::error_code ec;
   fs::create_directories(layout.dir / "figures", ec);
-  bool numeric = true;
-  for (const auto& r : rows) numeric = numeric && split_number_unit(r.v->settings.front().value).has_value();
-  for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
-    plot::Figure f;
-    f.title = fmt::format("{} ({})", plan.metrics[m], plan.name);
-    f.legend_place = plot::Figure::LegendPlace::Inside;
-    // The unit the values are written in ("6 rad^-1" -> rad^-1), when they share one.
-    std::string xunit = numeric ? split_number_unit(rows.front().v->settings.front().value)->unit : "";
-    for (const auto& r : rows)
-      if (numeric && split_number_unit(r.v->settings.front().value)->unit != xunit) xunit.clear();
-    f.xlabel = !numeric ? xkey + " (variant index)" : xunit.empty() ? xkey : xkey + " [" + xunit + "]";
-    f.ylabel = units[m].empty() ? plan.metrics[m] : fmt::format("{} [{}]", plan.metrics[m], units[m]);
-    std::map<std::string, plot::Series> groups;  // by the other swept keys' values
-    std::vector<double> fx;
-    double ymin = INFINITY;
-    for (const auto& r : rows)
-      if (r.values[m]) ymin = std::min(ymin, *r.values[m]);
-    for (const auto& r : rows) {
-      const double x = numeric ? split_number_unit(r.v->settings.front().value)->value : r.v->index;
-      if (r.outcome.status != "complete" || !r.values[m]) {
-        fx.push_back(x);
-        continue;
-      }
-      std::string label;
-      for (std::size_t k = 1; k < r.v->settings.size(); ++k) {
-        const auto& key = r.v->settings[k].key;
-        label += (label.empty() ? "" : ", ") + key.substr(key.rfind('.') + 1) + " = " + r.v->settings[k].value;
-      }
-      auto& s = groups[label];
-      s.label = label.empty() ? plan.metrics[m] : label;
-      s.style = plot::Series::LinePoints;
-      s.x.push_back(x);
-      s.y.push_back(*r.values[m]);
-    }
-    for (auto& [label, s] : groups) f.series.push_back(std::move(s));
-    if (!fx.empty()) {
-      // Failed variants sit on the lowest value drawn (or 0 when none completed), in black.
-      plot::Series failed{"failed", fx, std::vector<double>(fx.size(), std::isfinite(ymin) ? ymin : 0.0), plot::Series::Points, 6, 3.0};
-      f.series.push_back(std::move(failed));
-    }
-    plot::save_figure(f, layout.dir / "figures" / safe_name(plan.metrics[m]));
-  }
+  for (std::size_t m = 0; m < plan.metrics.size(); ++m)
+    plot::save_figure(metric_figure(plan, rows, m, units[m]), layout.dir / "figures" / safe_name(plan.metrics[m]));
 }
 
 void write_contact_sheet(const StudyPlan& plan, const StudyLayout& layout, const std::vector<Row>& rows) {

@@ -1,8 +1,8 @@
 #pragma once
 // What a study leaves beside its variants: summary.csv (one row per variant: index, id, the swept
 // values, status, exit status, the chosen metrics with their units, the message of a failure),
-// summary.md (also as report.md, what every output folder offers first), a figure per metric against the first swept key (one series per value of the
-// others; failed variants drawn as their own points, not dropped), and contact_sheet.png of each
+// summary.md (also as report.md, what every output folder offers first), a figure per metric
+// (study/study_figures.h: against the first swept key or against categories), and contact_sheet.png of each
 // variant's first snapshot when the base task renders. Nothing in these files depends on where
 // the study folder is or on which machine or shard ran a variant, so a merged study's summary
 // equals the unsharded one's.

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "common/errors.h"
+#include "study/study_figures.h"
 #include "study/study_plan.h"
 #include "test_support.h"
 
@@ -132,6 +133,44 @@ TEST(StudyPlan, MalformedStudiesAreRefusedWhereTheyWereWritten) {
   expect_at(write_study("units", "  vary:\n    - {key: joint_control.gains.kd, range: {from: 0.1 s/rad, to: 0.5 rad, step: 0.1 s/rad}}\n"), 8, "units");
   expect_at(write_study("twice", "  vary:\n    - {key: joint_control.gains.kp, values: [4 rad^-1]}\n    - {key: joint_control.gains.kp, values: [6 rad^-1]}\n"), 9, "twice");
   expect_at(write_study("typo", "  vary:\n    - {key: joint_control.gains.kp, valeus: [4 rad^-1]}\n"), 8, "unknown key");
+  expect_at(write_study("figure_key", "  vary:\n    - {key: gait.generator, values: [tripod, cruse]}\n  figures: {x: [gait.generatr]}\n"), 9, "not a swept key");
+}
+
+// Categories on x: the combinations of the figures.x keys' values as named ticks in grid order,
+// one marker series per value of the other key, nudged apart inside a category; a variant that
+// failed is a black point at its place, a complete one without the metric is left out.
+TEST(StudyFigures, StringFactorsAreNamedCategoriesWithOneSeriesPerOtherValue) {
+  const auto plan = study::load_study(write_study("categories", "  vary:\n"
+                                                                "    - {key: gait.generator, values: [tripod, cruse]}\n"
+                                                                "    - {key: dynamics.terrain.kind, values: [flat, step]}\n"
+                                                                "    - {key: joint_control.kind, values: [p, pd]}\n"
+                                                                "  metrics: [forward velocity]\n"
+                                                                "  figures: {x: [gait.generator, dynamics.terrain.kind]}\n"));
+  ASSERT_EQ(plan.figure_x, (std::vector<std::string>{"gait.generator", "dynamics.terrain.kind"}));
+  std::vector<study::SummaryRow> rows;
+  for (const auto& v : plan.variants) {
+    study::SummaryRow r{&v, {}, {static_cast<double>(v.index)}};
+    r.outcome.status = v.index == 5 ? "failed" : "complete";
+    if (v.index == 6) r.values[0].reset();
+    rows.push_back(r);
+  }
+  const auto f = study::metric_figure(plan, rows, 0, "in/s");
+  ASSERT_EQ(f.xtick_labels.size(), 4u);
+  EXPECT_EQ(f.xtick_labels[0].second, "tripod, flat");
+  EXPECT_EQ(f.xtick_labels[3].second, "cruse, step");
+  ASSERT_EQ(f.series.size(), 3u);  // p, pd, failed
+  EXPECT_EQ(f.series[0].label, "p");
+  EXPECT_EQ(f.series[1].label, "pd");
+  EXPECT_EQ(f.series[2].label, "failed");
+  EXPECT_EQ(f.series[0].y, (std::vector<double>{0, 2, 4}));  // variant 6 (cruse, step, p) has no value
+  EXPECT_EQ(f.series[1].y, (std::vector<double>{1, 3, 7}));  // variant 5 failed
+  ASSERT_EQ(f.series[2].x.size(), 1u);
+  EXPECT_GT(f.series[2].x[0], 2.0);  // in its category (cruse, flat), right of the centre: pd
+  EXPECT_LT(f.series[2].x[0], 2.5);
+  EXPECT_LT(f.series[0].x[0], 0.0);  // p left of tripod, flat's tick, pd right of it
+  EXPECT_GT(f.series[1].x[0], 0.0);
+  EXPECT_EQ(f.ylabel, "forward velocity [in/s]");
+  EXPECT_NE(f.xlabel.find("markers: kind"), std::string::npos);
 }
 
 TEST(StudyPlan, EveryVariantIsCheckedAtTheStudyFilesLocation) {
