@@ -18,6 +18,7 @@ study:
     - {key: dynamics.terrain.kind, values: [flat, step, wavy]}
     - {key: joint_control.kind, values: [p, stance_force]}
     - {key: pneumatics.tensioning_reflex, values: [true, false]}
-  metrics: [forward velocity, ground speed / stroke speed, body bounce peak-to-peak, roll range per cycle, pitch range per cycle, fell, fell at,
+  figures: {x: [gait.generator, dynamics.terrain.kind]}   # six categories; controller x reflex as the series
+  metrics: [forward velocity, ground speed / stroke speed, stance feet speed / stroke speed, ground speed / stance feet speed, body bounce peak-to-peak, roll range per cycle, pitch range per cycle, fell, fell at,
             ground contacts of femur, ground contacts of coxa_I, ground contacts of coxa_II, ground contacts of body,
             air per metre walked at standard conditions, joints short of torque in ground walking, "stance control: share of joint-ticks short of torque"]
