@@ -45,6 +45,19 @@ for r in rows:
     float(r["ground speed / stroke speed [%]"])
 PY
 
+# The Cruse network over seeds, short form: two seeds of one variant are two runs.
+"$exe" study run scenarios/studies/stance_control_cruse_seeds.yaml --out "$tmp/seeds" --jobs 2 --quiet --variants 4,5 --set walking.duration=3s --set walking.settle=1.2s \
+  || fail "the Cruse seed study exited $?"
+python3 - "$tmp/seeds" <<'PY' || fail "the Cruse seed study's summary"
+import csv, os, sys
+d = sys.argv[1]
+rows = list(csv.DictReader(open(d + "/summary.csv")))
+assert [r["seed"] for r in rows] == ["11", "12"], rows
+assert {r["joint_control.kind"] for r in rows} == {"stance_force"}, rows
+assert all(r["status"] == "complete" for r in rows), rows
+assert os.path.getsize(d + "/figures/forward_velocity.png") > 5000
+PY
+
 key="$tmp/board.key"
 "$exe" hw keygen "$key" > /dev/null
 common=(--set joint_control.kind=stance_force --set hardware.pressurisation.ramp=false --set hardware.realtime.fifo=false
