@@ -31,6 +31,22 @@ report = open(f"{d}/report.md").read()
 assert "stance control: touch-downs" in report and "ground speed / stroke speed" in report
 PY
 
+# The 3-D swing path (gait.<type>.bulge) under stance control: the swing targets bulge outward, the run completes.
+"$exe" run scenarios/stance_ground_walking_tripod.yaml --set walking.duration=4s --set render=null --set gait.front.bulge=2in \
+  --set gait.middle.bulge=2in --set gait.rear.bulge=2in --out "$tmp/bulge" --quiet || fail "the 3-D swing run exited $?"
+python3 - "$tmp/ground" "$tmp/bulge" <<'PY' || fail "the 3-D swing under stance control"
+import csv, json, sys
+def outward(d):  # the right front foot target's most outward y [m] (right legs: negative y)
+    rows = csv.reader(open(f"{d}/signals.csv"))
+    names = [c.split(" [")[0] for c in next(rows)]
+    i = names.index("leg.RF.target.y")
+    return min(float(r[i]) for r in rows)
+flat, bulged = outward(sys.argv[1]), outward(sys.argv[2])
+assert flat - bulged > 1.5 * 0.0254, (flat, bulged)
+assert json.load(open(f"{sys.argv[2]}/manifest.json"))["status"] == "complete"
+assert json.load(open(f"{sys.argv[2]}/walking_metrics.json"))["stance_control"]["touchdowns"] >= 6
+PY
+
 # The comparison study's short form (the README shows it): two variants, 3 s each.
 "$exe" study run scenarios/studies/stance_control_comparison.yaml --out "$tmp/study" --jobs 2 --quiet --variants 0,2 --set walking.duration=3s --set walking.settle=1.2s \
   || fail "the comparison study exited $?"
