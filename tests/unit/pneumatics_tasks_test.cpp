@@ -63,6 +63,17 @@ TEST(PneumaticScenarios, TensioningReflexCutsTheTimeTheRFMusclesSpendBuckled) {
   EXPECT_LT(with, 0.6 * without);
 }
 
+// The same on the seed-faithful preset (P control, eq. 40, switching valves), the controller the
+// seed's figures were made with: its lines buckle less often than the PD's, and the reflex still
+// keeps them from it.
+TEST(PneumaticScenarios, TensioningReflexOnTheSeedPresetCutsTheBuckledTimeToo) {
+  const auto m = run_scenario("seed_tensioning_reflex", "--set walking.duration=3s --set 'tensioning_reflex.collapse_scales=[1]'");
+  const double without = value(m, "RF time buckled, worst line, without the reflex, collapse x1");
+  const double with = value(m, "RF time buckled, worst line, with the reflex, collapse x1");
+  EXPECT_GT(without, 2.0);
+  EXPECT_LT(with, 0.25 * without);
+}
+
 TEST(PneumaticScenarios, SwitchingValvesRunTheJointStepToo) {
   const auto m = run_scenario("joint_step", "--set pneumatics.valve_model=switching --set pneumatics.substep=0.1ms");
   EXPECT_LT(std::abs(value(m, "final error, with reflex")), 2.0);
