@@ -58,7 +58,15 @@ TEST(CalibrationFit, WrittenFilesReadBackThroughTheLoaders) {
   const auto fits = fit_channels(pairs, 1.0);
   // Joint rows: the fitted one in table 11's form, the others from the previous table.
   model::JointCalibrationTable previous;
-  for (const char* j : {"RR.beta", "RR.cf", "RR.ft"}) previous.rows.push_back({static_cast<int>(previous.rows.size()) + 10, std::string("was ") + j, j, 50, 1.5});
+  for (const char* j : {"RR.beta", "RR.cf", "RR.ft"}) {
+    model::CalibrationRow row;
+    row.index = static_cast<int>(previous.rows.size()) + 10;
+    row.label = std::string("was ") + j;
+    row.joint = j;
+    row.b = 50;
+    row.m = 1.5;
+    previous.rows.push_back(row);
+  }
   const auto jfile = write("joints.csv", joint_calibration_csv(fits, &previous, layout, "test"));
   const auto table = model::load_joint_calibration(jfile);
   ASSERT_EQ(table.rows.size(), 3u);
