@@ -2,9 +2,7 @@
 // (several side by side), or any moment of a finished run from its recorded signals.
 #include <fmt/format.h>
 
-#include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "cli/cli_values.h"
 #include "cli/commands.h"
@@ -12,6 +10,7 @@
 #include "dsl/scenario.h"
 #include "mesh/robot_meshes.h"
 #include "render/image.h"
+#include "render/run_robot.h"
 #include "render/snapshots.h"
 
 namespace blaberus::cli {
@@ -102,25 +101,8 @@ void render_run(const RenderArgs& a, const std::vector<dsl::Override>& overrides
     if (a.robots.size() > 1) throw InputError(SourceLoc{"--robot", 0, 0}, "--robot", "a run is drawn with one robot", "");
     if (!a.robots.empty()) return load_robot_file(a.robots.front(), overrides);
     // The robot the run used: its scenario file with the run's overrides.
-    const auto manifest_file = run / "manifest.json";
-    std::ifstream in(manifest_file);
-    if (!in) throw InputError(SourceLoc{manifest_file.string(), 0, 0}, "", "no manifest.json in the run folder", "give the robot with --robot");
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(in);
-    } catch (const std::exception& e) {
-      throw InputError(SourceLoc{manifest_file.string(), 0, 0}, "", std::string("manifest is not valid JSON: ") + e.what(), "");
-    }
-    const std::string scen = j.value("scenario_file", "");
-    if (scen.empty() || !std::filesystem::exists(scen))
-      throw InputError(SourceLoc{manifest_file.string(), 0, 0}, "scenario_file",
-                       "the run's scenario file '" + scen + "' is not here", "give the robot with --robot (run from the folder the run was made in)");
-    std::vector<dsl::Override> ov;
-    for (const auto& s : j.value("overrides", std::vector<std::string>{})) ov.push_back(dsl::parse_override(s));
-    const auto loaded = dsl::load_scenario(scen, ov);
-    auto m = model::compile_model(loaded.scenario.robot, j.value("rom_set", ""), &loaded.sources);
-    auto meshes = mesh::load_robot_meshes(loaded.scenario.robot, m, &loaded.sources, "robot.");
-    return LoadedRobot{std::move(m), std::move(meshes)};
+    auto rr = render::load_run_robot(run);
+    return LoadedRobot{std::move(rr.model), std::move(rr.meshes)};
   }();
   const auto tl = render::recorded_timeline(robot.model, signals);
   if (t < tl.start - 1e-9 || t > tl.end + 1e-9)
