@@ -39,6 +39,7 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(assimp REQUIRED)                               # mesh import/export
 find_package(PNG REQUIRED)                                  # rendered snapshots
+find_package(TinyGLTF REQUIRED)                             # glTF export (Debian's libtinygltf-dev)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)   # offscreen OpenGL (llvmpipe)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)     # text labels on snapshots
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)   # convex hulls of meshes; float64, the build the Bullet backend uses

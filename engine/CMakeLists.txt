@@ -48,8 +48,12 @@ if(BLABERUS_MPI)
   endif()
 endif()
 
+# A finished run as animated glTF: the renderer's reading of the signals, the Bullet plant's
+# terrain, tinygltf (Debian's libtinygltf-dev) for the document and the .glb container.
+blaberus_module(gltf DEPS blaberus_render blaberus_sim TinyGLTF::TinyGLTF)
+
 add_library(blaberus_engine INTERFACE)
-target_link_libraries(blaberus_engine INTERFACE blaberus_tasks blaberus_urdf blaberus_study)
+target_link_libraries(blaberus_engine INTERFACE blaberus_tasks blaberus_urdf blaberus_gltf blaberus_study)
 
 add_executable(blaberus cli/main.cpp)
 file(GLOB cli_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")

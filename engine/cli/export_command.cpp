@@ -1,10 +1,17 @@
 // blaberus export urdf: the robot model as URDF for ROS tools.
+// blaberus export gltf: a finished run as an animated binary glTF (gltf/run_export.h).
 #include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
 
 #include "cli/cli_values.h"
 #include "cli/commands.h"
 #include "common/atomic_file.h"
+#include "common/errors.h"
+#include "dsl/quantity_types.h"
 #include "dsl/scenario.h"
+#include "gltf/run_export.h"
 #include "mesh/robot_meshes.h"
 #include "urdf/urdf_export.h"
 
@@ -29,6 +36,48 @@ void run_urdf(const ExportArgs& a) {
   fmt::print("{}: {} with ROM set '{}' (model {})\n", a.out, m.name, m.rom_set, m.fingerprint);
 }
 
+struct GltfArgs {
+  std::string run;
+  std::string out;
+  std::string from, to;
+  bool ground = false, foot_paths = false;
+};
+
+std::optional<double> time_arg(const std::string& text, const char* option) {
+  if (text.empty()) return std::nullopt;
+  std::vector<Diagnostic> diags;
+  dsl::Time t{};
+  if (!read_cli_quantity(text, SourceLoc{option, 0, 0}, option, t, diags)) throw InputError(std::move(diags));
+  return t.si;
+}
+
+void run_gltf(const GltfArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  gltf::ExportOptions o;
+  o.from = time_arg(a.from, "--from");
+  o.to = time_arg(a.to, "--to");
+  o.ground = a.ground;
+  o.foot_paths = a.foot_paths;
+  const std::filesystem::path run = a.run;
+  if (!std::filesystem::is_directory(run))
+    throw InputError(SourceLoc{a.run, 0, 0}, "", "no run folder here", "give a folder written by blaberus run");
+  const auto robot = render::load_run_robot(run);
+  // A run still writing (or killed while it did) has a manifest that says so; its signals end early.
+  if (robot.status != "complete" && robot.status != "failed")
+    throw InputError(SourceLoc{(run / "manifest.json").string(), 0, 0}, "status",
+                     "the run is not finished (status '" + robot.status + "')", "export a run whose manifest says complete (or failed)");
+  const auto signals = record::SignalTable::read(run);
+  gltf::ExportSummary sum;
+  const std::string glb = gltf::export_run_glb(robot, signals, o, &sum);
+  const std::filesystem::path out = a.out;
+  if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+  write_file_atomic(out, glb);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  fmt::print("{}: {} s to {} s of {} ({} keyframes, {} nodes, {} channels, {} triangles{}{}), {:.1f} kB in {:.2f} s\n", out.string(),
+             sum.start, sum.end, robot.model.name, sum.samples, sum.nodes, sum.channels, sum.triangles, sum.ground.empty() ? "" : "; ",
+             sum.ground, glb.size() / 1e3, secs);
+}
+
 }  // namespace
 
 void add_export_command(CLI::App& app) {
@@ -43,6 +92,18 @@ void add_export_command(CLI::App& app) {
   u->add_option("--mesh-prefix", a->mesh_prefix, "write mesh files as PREFIX + file name (e.g. package://robot5_description/meshes/)");
   u->add_option("--set", a->sets, "override a robot key");
   u->callback([a] { run_urdf(*a); });
+
+  auto g = std::make_shared<GltfArgs>();
+  auto* gl = c->add_subcommand("gltf", "Write a finished run as an animated binary glTF 2.0 file (.glb) for Blender, the three.js editor and\n"
+                                       "any glTF viewer: the robot's nodes and meshes, animated from the recorded joint angles and body pose.\n"
+                                       "Example: blaberus export gltf output/RUN -o run.glb --ground --foot-paths");
+  gl->add_option("run", g->run, "a finished run folder")->required();
+  gl->add_option("-o,--out", g->out, ".glb file to write")->required();
+  gl->add_option("--from", g->from, "start of the exported window, e.g. 1s (default: the run's start)");
+  gl->add_option("--to", g->to, "end of the exported window, e.g. 4.5s (default: the run's end)");
+  gl->add_flag("--ground", g->ground, "add the ground: a plane, or the run's terrain (step, waves, heightfield)");
+  gl->add_flag("--foot-paths", g->foot_paths, "add each foot's recorded path as a line strip");
+  gl->callback([g] { run_gltf(*g); });
 }
 
 }  // namespace blaberus::cli
