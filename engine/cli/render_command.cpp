@@ -101,7 +101,7 @@ void render_run(const RenderArgs& a, const std::vector<dsl::Override>& overrides
     if (a.robots.size() > 1) throw InputError(SourceLoc{"--robot", 0, 0}, "--robot", "a run is drawn with one robot", "");
     if (!a.robots.empty()) return load_robot_file(a.robots.front(), overrides);
     // The robot the run used: its scenario file with the run's overrides.
-    auto rr = render::load_run_robot(run);
+    auto rr = render::load_run_robot(run, "give the robot with --robot");
     return LoadedRobot{std::move(rr.model), std::move(rr.meshes)};
   }();
   const auto tl = render::recorded_timeline(robot.model, signals);

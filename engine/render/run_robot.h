@@ -20,7 +20,8 @@ struct RunRobot {
 };
 
 // InputError naming manifest.json when it is missing, not JSON, or names a scenario file that is
-// not here (the hint: give the robot with --robot, or run from the folder the run was made in).
-RunRobot load_run_robot(const std::filesystem::path& run);
+// not here (the hint: run from the folder the run was made in, and `other_robot_hint`, what a
+// command offers instead, e.g. render's "give the robot with --robot").
+RunRobot load_run_robot(const std::filesystem::path& run, const std::string& other_robot_hint = "");
 
 }  // namespace blaberus::render
