@@ -152,7 +152,7 @@ for row in re.findall(r"^\| `(blaberus [^|]*?)` (?:/ `(blaberus [^|]*?)` )?\|", 
         form = form.replace("\x00", "|")
         words = form.split()[1:]
         sub = [w for w in words[:2] if re.fullmatch(r"[a-z]+", w)]
-        if len(sub) == 2 and sub[1] not in ("solve", "train", "generate", "urdf", "fit", "run", "merge", "keygen", "record", "plan", "check",
+        if len(sub) == 2 and sub[1] not in ("solve", "train", "generate", "urdf", "gltf", "fit", "run", "merge", "keygen", "record", "plan", "check",
                                             "monitor", "valves", "calibrate"):
             sub = sub[:1]
         # `hw calibrate angles` / `hw calibrate pressures`: the options are the third level's.
