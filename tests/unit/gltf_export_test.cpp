@@ -16,7 +16,9 @@
 
 #include "kinematics/forward.h"
 #include "record/signal_table.h"
+#include "render/robot_pose.h"
 #include "render/run_robot.h"
+#include "render/scene.h"
 #include "test_support.h"
 
 namespace blaberus {
@@ -67,6 +69,18 @@ class Player {
     Eigen::Affine3d t = Eigen::Affine3d::Identity();
     for (int i = n; i >= 0; i = parent_[static_cast<std::size_t>(i)]) t = local(i, tau) * t;
     return t;
+  }
+  // A node's mesh vertices placed in the world (glTF frame) at tau.
+  std::vector<Eigen::Vector3d> world_vertices(int n, double tau) const {
+    const auto& node = doc_.nodes[static_cast<std::size_t>(n)];
+    std::vector<Eigen::Vector3d> out;
+    if (node.mesh < 0) return out;
+    const Eigen::Affine3d w = world(n, tau);
+    for (const auto& p : doc_.meshes[static_cast<std::size_t>(node.mesh)].primitives) {
+      const auto v = floats(p.attributes.at("POSITION"));
+      for (std::size_t i = 0; i + 2 < v.size(); i += 3) out.push_back(w * Eigen::Vector3d(v[i], v[i + 1], v[i + 2]));
+    }
+    return out;
   }
   bool animated(int n, const std::string& path) const {
     for (const auto& c : doc_.animations.at(0).channels)
@@ -208,6 +222,39 @@ TEST_F(GltfExport, FeetFollowForwardKinematicsOfTheRecordedAnglesAndTheBodyPose)
   const auto& input = doc.accessors.at(static_cast<std::size_t>(doc.animations[0].samplers[0].input));
   EXPECT_EQ(input.count, inside + 2);
   EXPECT_NEAR(input.maxValues.at(0), 1.8 - 0.25, 1e-6);
+}
+
+// Every segment mesh sits where the renderer draws it at the same moment (render::place_robot of
+// the recorded pose): the same world bounding box per segment, mirrored left legs included.
+TEST_F(GltfExport, MeshesAreWhereTheRendererDrawsThem) {
+  const auto run = dir_ / "run";
+  const auto glb = dir_ / "meshes.glb";
+  ASSERT_EQ(test::run_cli("export gltf '" + run.string() + "' -o '" + glb.string() + "'").exit_code, 0);
+  const auto doc = load(glb);
+  const Player play(doc);
+  const auto robot = render::load_run_robot(run);
+  const auto& m = robot.model;
+  const auto signals = record::SignalTable::read(run);
+  const auto tl = render::recorded_timeline(m, signals);
+  const double t = 1.005;
+  const auto placed = render::place_robot(m, robot.meshes, tl.pose(t), 0.0);
+  // The renderer's items: the body, then per leg its segments with a mesh, proximal first.
+  std::vector<std::string> names{"body"};
+  for (std::size_t l = 0; l < m.legs.size(); ++l)
+    for (const auto& f : kinematics::segment_frames(m.legs[l], tl.pose(t).q[l]))
+      if (robot.meshes.find(m.legs[l].type, f.segment)) names.push_back(m.legs[l].name + "_" + kinematics::segment_name(f.segment));
+  ASSERT_EQ(names.size(), placed.items.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const int n = play.node(names[i]);
+    ASSERT_GE(n, 0) << names[i];
+    Eigen::AlignedBox3d want, got;
+    for (const auto& v : placed.items[i].mesh->vertices) want.extend(placed.items[i].world * v.cast<double>());
+    for (const auto& v : play.world_vertices(n, t)) got.extend(engine_frame(v));
+    ASSERT_FALSE(got.isEmpty()) << names[i] << " has no mesh in the file";
+    EXPECT_LT((got.min() - want.min()).norm() + (got.max() - want.max()).norm(), 1e-3)
+        << names[i] << ": glTF box (" << got.min().transpose() << ") - (" << got.max().transpose() << "), renderer's ("
+        << want.min().transpose() << ") - (" << want.max().transpose() << ")";
+  }
 }
 
 TEST_F(GltfExport, GroundAndFootPathsAreAddedOnRequest) {
