@@ -52,6 +52,7 @@ bool parse_view_preset(const std::string& name, ViewPreset& out) {
   else if (name == "side") out = ViewPreset::Side;
   else if (name == "top") out = ViewPreset::Top;
   else if (name == "front") out = ViewPreset::Front;
+  else if (name == "follow") out = ViewPreset::Follow;
   else return false;
   return true;
 }
@@ -99,7 +100,8 @@ Camera preset_camera(ViewPreset v, const Eigen::AlignedBox3d& box, double aspect
   c.orthographic = true;
   c.target = Eigen::Vector3d::Zero();
   switch (v) {
-    case ViewPreset::Iso: c.eye = Eigen::Vector3d(1.0, -1.0, 0.8); break;
+    case ViewPreset::Iso:
+    case ViewPreset::Follow: c.eye = Eigen::Vector3d(1.0, -1.0, 0.8); break;
     case ViewPreset::Side: c.eye = Eigen::Vector3d(0, -1, 0); break;
     case ViewPreset::Top:
       c.eye = Eigen::Vector3d(0, 0, 1);

@@ -1,5 +1,5 @@
 #pragma once
-// Cameras: the presets (iso, side, top, front) framed on what is drawn, and free cameras from a
+// Cameras: the presets (iso, side, top, front, follow) framed on what is drawn, and free cameras from a
 // scenario. The same matrices drive OpenGL and the tests' projection of kinematics points.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -22,12 +22,13 @@ struct Camera {
   Eigen::Vector2d project(const Eigen::Vector3d& p, int w, int h) const;
 };
 
-enum class ViewPreset { Iso, Side, Top, Front };
+enum class ViewPreset { Iso, Side, Top, Front, Follow };
 bool parse_view_preset(const std::string& name, ViewPreset& out);
 
 // An orthographic preset looking at the box from its direction, with a margin around it:
 //   iso    from front-right-above (x+, y-, z+), side from the right (-y), top from above (x to the
-//   right, y up), front from ahead (+x).
+//   right, y up), front from ahead (+x). follow looks from iso's direction; its caller frames
+//   the robot alone (not its traces), so over a video the camera moves with the body.
 Camera preset_camera(ViewPreset v, const Eigen::AlignedBox3d& frame_box, double aspect, double margin = 1.12);
 
 // A scenario's free camera; an orthographic one without view_height fits the box.

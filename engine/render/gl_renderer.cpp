@@ -65,10 +65,11 @@ void draw_mesh(const DrawItem& it) {
 
 void draw_ground(const Scene& s, const FrameOptions& o, int ss) {
   const double step = o.ground.grid.si;
-  const Eigen::Vector3d c = s.frame_box().center();
+  const Eigen::AlignedBox3d box = s.ground_box ? *s.ground_box : s.frame_box();
+  const Eigen::Vector3d c = box.center();
   // Grid lines at whole multiples of the spacing, so an inch line is an inch line in every frame.
   // At least one and a half robot diagonals, so the ground fills preset views to the edges.
-  const double ext = std::max(o.ground.extent.si, 1.5 * s.frame_box().diagonal().norm());
+  const double ext = std::max(o.ground.extent.si, 1.5 * box.diagonal().norm());
   const double x0 = std::floor((c.x() - ext) / step) * step, x1 = std::ceil((c.x() + ext) / step) * step;
   const double y0 = std::floor((c.y() - ext) / step) * step, y1 = std::ceil((c.y() + ext) / step) * step;
   glEnable(GL_POLYGON_OFFSET_FILL);

@@ -102,19 +102,34 @@ std::array<float, 3> leg_colour(std::size_t leg) {
   return c[leg % c.size()];
 }
 
+FootTraces::FootTraces(const model::Model& m, const mesh::RobotMeshes& meshes, const Timeline& tl, double step, double contact_height)
+    : m_(m), meshes_(meshes), tl_(tl), step_(step), contact_height_(contact_height) {}
+
+std::vector<std::vector<Eigen::Vector3d>> FootTraces::until(double t, const PlacedRobot& at_t) {
+  if (t <= tl_.start || step_ <= 0) return {};
+  // Samples start + i * step for i < n, then t itself: n rounds up, so the samples are before
+  // t and a frame's trace ends at its own feet.
+  const auto n = static_cast<std::size_t>(std::max(1, static_cast<int>(std::ceil((t - tl_.start) / step_))));
+  while (samples_.size() < n)
+    samples_.push_back(place_robot(m_, meshes_, tl_.pose(tl_.start + static_cast<double>(samples_.size()) * step_), contact_height_).feet);
+  std::vector<std::vector<Eigen::Vector3d>> traces(m_.legs.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t l = 0; l < traces.size() && l < samples_[i].size(); ++l) traces[l].push_back(samples_[i][l]);
+  for (std::size_t l = 0; l < traces.size() && l < at_t.feet.size(); ++l) traces[l].push_back(at_t.feet[l]);
+  return traces;
+}
+
 Scene scene_at(const model::Model& m, const mesh::RobotMeshes& meshes, const Timeline& tl, double t, const dsl::OverlayConfig& ov,
                double trace_step) {
+  FootTraces traces(m, meshes, tl, trace_step, ov.contact_height.si);
+  return scene_at(m, meshes, tl, t, ov, traces);
+}
+
+Scene scene_at(const model::Model& m, const mesh::RobotMeshes& meshes, const Timeline& tl, double t, const dsl::OverlayConfig& ov,
+               FootTraces& traces) {
   Scene s;
   s.robot = place_robot(m, meshes, tl.pose(t), ov.contact_height.si);
-  if (ov.foot_traces && t > tl.start && trace_step > 0) {
-    s.overlays.traces.assign(m.legs.size(), {});
-    const int n = std::max(1, static_cast<int>(std::ceil((t - tl.start) / trace_step)));
-    for (int i = 0; i <= n; ++i) {
-      const double ti = std::min(t, tl.start + i * trace_step);
-      const auto placed = place_robot(m, meshes, tl.pose(ti), ov.contact_height.si);
-      for (std::size_t l = 0; l < placed.feet.size(); ++l) s.overlays.traces[l].push_back(placed.feet[l]);
-    }
-  }
+  if (ov.foot_traces && t > tl.start) s.overlays.traces = traces.until(t, s.robot);
   std::vector<Eigen::Vector3d> on_ground;
   for (std::size_t l = 0; l < s.robot.feet.size(); ++l)
     if (s.robot.in_contact[l]) on_ground.emplace_back(s.robot.feet[l].x(), s.robot.feet[l].y(), 0.0);

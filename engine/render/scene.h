@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ struct Overlays {
 struct Scene {
   PlacedRobot robot;
   Overlays overlays;
+  // Where the ground square is laid (default: the frame box). A camera that stays put over a
+  // whole video sets the box it frames, so the ground does not grow under it frame by frame.
+  std::optional<Eigen::AlignedBox3d> ground_box;
   // What a preset camera frames: the robot and its traces.
   Eigen::AlignedBox3d frame_box() const;
 };
@@ -54,9 +58,30 @@ std::vector<Eigen::Vector3d> support_polygon(const std::vector<Eigen::Vector3d>&
 // Colours of the six legs' traces, canonical order.
 std::array<float, 3> leg_colour(std::size_t leg);
 
+// The feet along a timeline, sampled `step` apart from its start, kept as they are asked for:
+// a video's frames share the samples instead of placing the robot again at every earlier
+// time for every frame.
+class FootTraces {
+ public:
+  FootTraces(const model::Model& m, const mesh::RobotMeshes& meshes, const Timeline& tl, double step, double contact_height);
+  // Each foot's path from the timeline's start up to t: the samples before t, then `at_t`
+  // (the robot placed at t).
+  std::vector<std::vector<Eigen::Vector3d>> until(double t, const PlacedRobot& at_t);
+
+ private:
+  const model::Model& m_;
+  const mesh::RobotMeshes& meshes_;
+  const Timeline& tl_;
+  double step_, contact_height_;
+  std::vector<std::vector<Eigen::Vector3d>> samples_;  // per sample, per leg
+};
+
 // A scene at time t of a timeline: the pose, contact markers and support polygon of that
 // moment, foot traces sampled from the timeline's start up to t (`trace_step` apart).
 Scene scene_at(const model::Model& m, const mesh::RobotMeshes& meshes, const Timeline& tl, double t,
                const dsl::OverlayConfig& ov, double trace_step);
+// The same with traces from `traces` (made for the same timeline and contact height).
+Scene scene_at(const model::Model& m, const mesh::RobotMeshes& meshes, const Timeline& tl, double t,
+               const dsl::OverlayConfig& ov, FootTraces& traces);
 
 }  // namespace blaberus::render

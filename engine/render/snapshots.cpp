@@ -3,17 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
-#include <cstdlib>
+#include <memory>
 
 #include "common/errors.h"
 #include "common/text.h"
-
-extern char** environ;
+#include "render/video.h"
 
 namespace blaberus::render {
 namespace {
@@ -23,18 +18,6 @@ constexpr std::size_t kMaxSheetFrames = 48;
 bool known_view(const std::string& v, const dsl::RenderConfig& cfg) {
   ViewPreset p{};
   return parse_view_preset(v, p) || cfg.cameras.count(v) > 0;
-}
-
-// Runs a program without a shell; returns its exit status (-1 if it could not start).
-int run_program(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 Image thumbnail(const Image& img) {
@@ -55,13 +38,13 @@ void validate_render(const dsl::RenderConfig& cfg, double start, double end, con
   // A command-line option (--view) is its own location; it has no key path under it.
   const bool option = key.rfind("--", 0) == 0;
   const std::string views_key = option ? std::string{} : key + ".views";
-  std::vector<std::string> names{"iso", "side", "top", "front"};
+  std::vector<std::string> names{"iso", "side", "top", "front", "follow"};
   for (const auto& [n, c] : cfg.cameras) names.push_back(n);
   if (cfg.views.empty()) diags.push_back({loc(key + ".views"), views_key, "no views to render", "e.g. views: [iso, side]"});
   for (std::size_t i = 0; i < cfg.views.size(); ++i) {
     if (known_view(cfg.views[i], cfg)) continue;
     const std::string near = closest_match(cfg.views[i], names);
-    const std::string all = option ? "views are iso, side, top and front" : "views are iso, side, top, front or a camera named under cameras";
+    const std::string all = option ? "views are iso, side, top, front and follow" : "views are iso, side, top, front, follow or a camera named under cameras";
     diags.push_back({loc(fmt::format("{}.views[{}]", key, i)), views_key, "unknown view '" + cfg.views[i] + "'",
                      near.empty() ? all : "did you mean '" + near + "'?"});
   }
@@ -96,10 +79,11 @@ FrameTimes frame_times(const dsl::RenderConfig& cfg, double start, double end) {
 
 Camera view_camera(const std::string& view, const dsl::RenderConfig& cfg, const Scene& scene, double aspect) {
   ViewPreset p{};
-  if (parse_view_preset(view, p)) return preset_camera(p, scene.frame_box(), aspect);
+  // follow frames the robot alone: its traces would pull the camera off the body.
+  if (parse_view_preset(view, p)) return preset_camera(p, p == ViewPreset::Follow ? scene.robot.bounds : scene.frame_box(), aspect);
   auto it = cfg.cameras.find(view);
   if (it == cfg.cameras.end())
-    throw InputError(SourceLoc{"--view", 0, 0}, "view", "unknown view '" + view + "'", "views are iso, side, top, front or a camera of the render block");
+    throw InputError(SourceLoc{"--view", 0, 0}, "view", "unknown view '" + view + "'", "views are iso, side, top, front, follow or a camera of the render block");
   return free_camera(it->second, scene.frame_box(), aspect);
 }
 
@@ -118,18 +102,6 @@ Image render_frame(Renderer& r, const model::Model& m, const mesh::RobotMeshes& 
   const Scene s = scene_at(m, meshes, tl, t, cfg.overlays, step);
   const Camera c = view_camera(view, cfg, s, static_cast<double>(cfg.width) / cfg.height);
   return r.render(s, c, frame_options(cfg));
-}
-
-std::filesystem::path find_ffmpeg() {
-  const char* path = std::getenv("PATH");
-  if (!path) return {};
-  for (const auto& dir : split(path, ':')) {
-    if (dir.empty()) continue;
-    const auto f = std::filesystem::path(dir) / "ffmpeg";
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(f, ec) && ::access(f.c_str(), X_OK) == 0) return f;
-  }
-  return {};
 }
 
 SnapshotFiles render_timeline(const model::Model& m, const mesh::RobotMeshes& meshes, const Timeline& tl, const dsl::RenderConfig& cfg,
@@ -157,12 +129,24 @@ SnapshotFiles render_timeline(const model::Model& m, const mesh::RobotMeshes& me
       }
     }
     const std::size_t keep_every = std::max<std::size_t>(1, (times.sequence.size() + kMaxSheetFrames - 1) / kMaxSheetFrames);
+    // The sequence's frames go to ffmpeg as they are drawn; a failed video is a note, not a failed run.
+    std::unique_ptr<VideoEncoder> video;
+    auto video_failed = [&](const RunError& e) {
+      out.video_note = e.what();
+      video.reset();
+    };
     for (std::size_t i = 0; i < times.sequence.size(); ++i) {
       const double t = times.sequence[i];
       Image img = render_frame(r, m, meshes, tl, t, view, cfg);
       const auto f = out_dir / fmt::format("seq_{}_{:04d}.png", view, i);
       write_png(img, f);
       out.frames.push_back(f);
+      try {
+        if (i == 0 && !ffmpeg.empty()) video = std::make_unique<VideoEncoder>(out_dir / (view + ".mp4"), img.width, img.height, cfg.video_fps);
+        if (video) video->add(img);
+      } catch (const RunError& e) {
+        video_failed(e);
+      }
       if (i % keep_every == 0) {
         sheet.push_back(thumbnail(img));
         captions.push_back(fmt::format("t = {:.3f} s", t));
@@ -174,13 +158,13 @@ SnapshotFiles render_timeline(const model::Model& m, const mesh::RobotMeshes& me
       write_png(contact_sheet(sheet, captions, cols), f);
       out.contact_sheets.push_back(f);
     }
-    if (!times.sequence.empty() && !ffmpeg.empty()) {
-      const auto f = out_dir / (view + ".mp4");
-      const int rc = run_program({ffmpeg.string(), "-y", "-loglevel", "error", "-framerate", std::to_string(cfg.video_fps), "-i",
-                                  (out_dir / ("seq_" + view + "_%04d.png")).string(), "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2",
-                                  "-pix_fmt", "yuv420p", f.string()});
-      if (rc == 0) out.videos.push_back(f);
-      else out.video_note = fmt::format("ffmpeg failed (exit {}) making {}", rc, f.string());
+    if (video) {
+      try {
+        video->finish();
+        out.videos.push_back(video->file());
+      } catch (const RunError& e) {
+        video_failed(e);
+      }
     }
   }
   return out;

@@ -12,6 +12,7 @@
 #include "render/camera.h"
 #include "render/gl_renderer.h"
 #include "render/robot_pose.h"
+#include "render/video.h"
 
 namespace blaberus::render {
 
@@ -50,8 +51,5 @@ Image render_frame(Renderer& r, const model::Model& m, const mesh::RobotMeshes& 
 // never labelled with a time the motion did not reach.
 SnapshotFiles render_timeline(const model::Model& m, const mesh::RobotMeshes& meshes, const Timeline& tl,
                               const dsl::RenderConfig& cfg, const std::filesystem::path& out_dir);
-
-// The ffmpeg executable on PATH, or empty.
-std::filesystem::path find_ffmpeg();
 
 }  // namespace blaberus::render
