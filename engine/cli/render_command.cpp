@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli/cli_values.h"
 #include "cli/commands.h"
@@ -157,6 +158,9 @@ void render_video(const RenderArgs& a, const std::vector<dsl::Override>& overrid
   if (!(a.fps >= 1 && a.fps <= 240)) throw bad("--fps", fmt::format("{:g} frames per second: must be 1 to 240", a.fps));
   if (!(a.speed >= 0.001 && a.speed <= 1000)) throw bad("--speed", fmt::format("speed {:g}: must be 0.001 to 1000 simulated seconds per video second", a.speed), "0.5 is half speed, 2 twice as fast");
   const auto cfg = config(a);  // the view and the frame size
+  // The times' syntax before anything is read; their range once the run's span is known.
+  const std::optional<double> from = a.from.empty() ? std::nullopt : std::optional(parse_arg<dsl::Time>(a.from, "--from").si);
+  const std::optional<double> to = a.to.empty() ? std::nullopt : std::optional(parse_arg<dsl::Time>(a.to, "--to").si);
   const std::filesystem::path run = a.run;
   if (!std::filesystem::is_directory(run)) throw InputError(SourceLoc{a.run, 0, 0}, "", "no such run folder", "give the folder `blaberus run` made");
   // A run still being written (or killed while it was) has no complete signals to draw.
@@ -172,8 +176,8 @@ void render_video(const RenderArgs& a, const std::vector<dsl::Override>& overrid
   const LoadedRobot robot = load_run_robot(a, overrides, run);
   const auto tl = render::recorded_timeline(robot.model, signals);
   render::VideoOptions o;
-  o.from = a.from.empty() ? tl.start : parse_arg<dsl::Time>(a.from, "--from").si;
-  o.to = a.to.empty() ? tl.end : parse_arg<dsl::Time>(a.to, "--to").si;
+  o.from = from.value_or(tl.start);
+  o.to = to.value_or(tl.end);
   o.fps = a.fps;
   o.speed = a.speed;
   o.view = a.view;

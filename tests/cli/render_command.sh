@@ -91,10 +91,17 @@ s = m["snapshots"]
 assert m["status"] == "complete"
 assert len(s["frames"]) == 2 * (3 + 5), s["frames"]
 assert s["contact_sheets"] == ["snapshots/contact_sheet_iso.png", "snapshots/contact_sheet_side.png"], s
-if shutil.which("ffmpeg"):
-    assert s["videos"] == ["snapshots/iso.mp4", "snapshots/side.mp4"], s
-else:
-    assert s["videos"] == [] and "ffmpeg" in s["video_note"], s
+# ffmpeg is one of the packages the project installs: the sequences' videos are always made,
+# 5 frames each, and no .partial is left.
+import subprocess, os
+assert shutil.which("ffmpeg"), "ffmpeg is not installed (engine/tools/install-packages.sh installs it)"
+assert s["videos"] == ["snapshots/iso.mp4", "snapshots/side.mp4"], s
+assert s.get("video_note", "") == "", s
+for v in s["videos"]:
+    n = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries", "stream=nb_read_frames",
+                        "-of", "csv=p=0", d + "/" + v], capture_output=True, text=True, check=True).stdout.strip()
+    assert n == "5", (v, n)
+assert not [f for f in os.listdir(d + "/snapshots") if f.endswith(".partial")], os.listdir(d + "/snapshots")
 assert "snapshots/contact_sheet_iso.png" in open(d + "/report.md").read()
 PY
 # A render block with an unknown view is refused before any run folder exists.
