@@ -224,13 +224,18 @@ void add_render_command(CLI::App& app) {
   c->add_flag("--no-ground", a->no_ground, "leave out the ground plane");
   c->add_flag("--no-overlays", a->no_overlays, "no traces, contact markers, support polygon or time label");
   c->add_option("--video", a->video, "with a run folder: write the run as an MP4 (H.264) to this file (needs ffmpeg)");
-  c->add_option("--fps", a->fps, "video frames per second")->capture_default_str();
-  c->add_option("--speed", a->speed, "video playback: simulated seconds per video second (0.5: half speed)")->capture_default_str();
-  c->add_option("--from", a->from, "video: first time shown, e.g. 2s (default: the run's start)");
-  c->add_option("--to", a->to, "video: last time shown (default: the run's end)");
-  c->add_flag("--timestamp,!--no-timestamp", a->timestamp, "video: the time in each frame's corner (default on)");
-  c->add_flag("--quiet", a->quiet, "video: no progress on stderr");
-  c->callback([a] {
+  // Options that only mean something for a video: given without --video they are refused.
+  const std::vector<CLI::Option*> video_only{
+      c->add_option("--fps", a->fps, "video frames per second")->capture_default_str(),
+      c->add_option("--speed", a->speed, "video playback: simulated seconds per video second (0.5: half speed)")->capture_default_str(),
+      c->add_option("--from", a->from, "video: first time shown, e.g. 2s (default: the run's start)"),
+      c->add_option("--to", a->to, "video: last time shown (default: the run's end)"),
+      c->add_flag("--timestamp,!--no-timestamp", a->timestamp, "video: the time in each frame's corner (default on)"),
+      c->add_flag("--quiet", a->quiet, "video: no progress on stderr")};
+  c->callback([a, video_only] {
+    for (const auto* o : video_only)
+      if (a->video.empty() && o->count() > 0)
+        throw InputError(SourceLoc{o->get_name(), 0, 0}, o->get_name(), o->get_name() + " is an option of --video", "blaberus render RUN --video run.mp4 " + o->get_name() + " ...");
     std::vector<dsl::Override> overrides;
     for (const auto& s : a->sets) overrides.push_back(dsl::parse_override(s));
     if (a->run.empty()) {

@@ -137,6 +137,9 @@ expect_exit 2 "would be .* frames" "$exe" render "$run" --video "$bad" --speed 0
 expect_exit 2 "is not a .mp4 file" "$exe" render "$run" --video "$tmp/bad.avi"
 expect_exit 2 "a video shows a span" "$exe" render "$run" --video "$bad" --at 1s
 expect_exit 2 "video needs a run folder" "$exe" render --video "$bad"
+expect_exit 2 "^--fps: error: '--fps': --fps is an option of --video" "$exe" render "$run" --at 1s --fps 10 -o "$tmp/x.png"
+expect_exit 2 "is an option of --video" "$exe" render "$run" --at 1s --no-timestamp -o "$tmp/x.png"
+[ ! -e "$tmp/x.png" ] || fail "a refused render wrote its PNG"
 no_output "$bad"; no_output "$tmp/bad.avi"
 
 # ffmpeg missing: exit 1 (nothing wrong with the input), the message says how to install it.
