@@ -98,11 +98,7 @@ int GlbBuilder::triangles(const std::string& name, const mesh::TriangleMesh& m, 
   p.indices = indices(idx);
   p.material = material;
   p.mode = TINYGLTF_MODE_TRIANGLES;
-  tinygltf::Mesh out;
-  out.name = name;
-  out.primitives.push_back(std::move(p));
-  doc_.meshes.push_back(std::move(out));
-  return static_cast<int>(doc_.meshes.size()) - 1;
+  return add_mesh(name, std::move(p));
 }
 
 int GlbBuilder::line_strip(const std::string& name, const std::vector<Eigen::Vector3f>& points, int material) {
@@ -110,6 +106,10 @@ int GlbBuilder::line_strip(const std::string& name, const std::vector<Eigen::Vec
   p.attributes["POSITION"] = vec3(points, true, true);
   p.material = material;
   p.mode = TINYGLTF_MODE_LINE_STRIP;
+  return add_mesh(name, std::move(p));
+}
+
+int GlbBuilder::add_mesh(const std::string& name, tinygltf::Primitive p) {
   tinygltf::Mesh out;
   out.name = name;
   out.primitives.push_back(std::move(p));

@@ -39,6 +39,7 @@ class GlbBuilder {
   std::string glb();
 
  private:
+  int add_mesh(const std::string& name, tinygltf::Primitive p);  // a one-primitive mesh; its index
   int view(const void* data, std::size_t bytes, int target);
   int accessor(int view, int component, int type, std::size_t count, std::vector<double> min, std::vector<double> max);
 

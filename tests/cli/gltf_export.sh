@@ -4,24 +4,19 @@
 # terrain as a mesh; a window of an air-walking run; the validator rejects a broken file (so
 # "0 errors" means something); bad input exits 2 naming what is wrong and leaves no file.
 source "$(dirname "$0")/lib/preamble.bash" "$@"
+source "$(dirname "$0")/lib/readme_block.bash"
 validate="$root/engine/web/validate-gltf.mjs"
 [ -d "$root/engine/web/node_modules/gltf-validator" ] ||
   fail "the glTF validator is not installed (no engine/web/node_modules/gltf-validator): run bash engine/tools/install-web.sh (engine/tools/install-packages.sh and .ci/run do)"
 command -v node >/dev/null || fail "node is not installed (apt-get install nodejs npm)"
 
 # The README's block, as written, in a copy of the shipped data with the binary under test.
-block=$(python3 - "$root/README.md" <<'PY'
-import re, sys
-m = re.search(r"\n### glTF export: `blaberus export gltf`\n.*?```sh\n(.*?)\n```", open(sys.argv[1]).read(), re.S)
-print(m.group(1) if m else "")
-PY
-)
+block=$(readme_block 'glTF export: `blaberus export gltf`')
 [ -n "$block" ] || fail "the README has no block under '### glTF export: \`blaberus export gltf\`'"
 grep -q "export gltf" <<<"$block" || fail "the README's glTF block does not run export gltf"
 work="$tmp/work"
-mkdir -p "$work/build/release" "$work/engine"
-cp -r scenarios meshes hardware "$work/"
-ln -s "$exe" "$work/build/release/blaberus"
+readme_workspace "$work"
+mkdir -p "$work/engine"
 ln -s "$root/engine/web" "$work/engine/web"
 (cd "$work" && printf '%s\n' "$block" >block.sh && bash -e block.sh >block.out 2>&1) ||
   fail "the README's glTF block failed: $(tail -n 20 "$work/block.out")"

@@ -6,6 +6,7 @@
 # file's targets on Bullet (recorded back from the run, they are the file) and on the kinematic
 # plant, holds its last row past its end and says so.
 source "$(dirname "$0")/lib/preamble.bash" "$@"
+source "$(dirname "$0")/lib/readme_block.bash"
 scenario=scenarios/air_walking_tripod.yaml
 expect_exit() {  # expect_exit CODE OUTFILE COMMAND...
   local want=$1 out=$2
@@ -16,16 +17,9 @@ expect_exit() {  # expect_exit CODE OUTFILE COMMAND...
 
 # The README's block ("Puppet files") as written, in a copy of the scenarios: plan 2 s at 100 Hz
 # offline, check it, play it on Bullet for 2.5 s, record the playback back at 50 Hz.
-block=$(python3 - "$root/README.md" <<'PY'
-import re, sys
-m = re.search(r"\n### Puppet files\n.*?```sh\n(.*?)\n```", open(sys.argv[1]).read(), re.S)
-print(m.group(1) if m else "")
-PY
-)
+block=$(readme_block "Puppet files")
 [ -n "$block" ] || fail "the README has no puppet block"
-mkdir -p "$tmp/w/build/release" "$tmp/w/output"
-cp -r scenarios hardware meshes "$tmp/w/"
-ln -s "$exe" "$tmp/w/build/release/blaberus"
+readme_workspace "$tmp/w"
 (cd "$tmp/w" && bash -e -c "$block") > "$tmp/readme.out" 2>&1 || fail "the README's puppet block failed: $(tail -20 "$tmp/readme.out")"
 grep -q "wrote output/tripod.puppet.csv: 201 rows at 100 Hz" "$tmp/readme.out" || fail "plan: $(cat "$tmp/readme.out")"
 grep -q "^ok: every joint" "$tmp/readme.out" || fail "check of the planned file: $(cat "$tmp/readme.out")"

@@ -7,6 +7,7 @@
 # leaving no file (and no .partial) behind. ffmpeg is a package the project installs: without
 # it this test fails, it does not skip.
 source "$(dirname "$0")/lib/preamble.bash" "$@"
+source "$(dirname "$0")/lib/readme_block.bash"
 command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null ||
   fail "ffmpeg/ffprobe are not installed (engine/tools/install-packages.sh installs them)"
 
@@ -61,16 +62,9 @@ no_output() { [ ! -e "$1" ] && [ ! -e "$1.partial" ] || fail "a refused or faile
 
 # The README's block ("Videos of a run") as written, in a copy of the scenarios, with the
 # binary under test as ./build/release/blaberus.
-block=$(python3 - "$root/README.md" <<'PY'
-import re, sys
-m = re.search(r"\n### Videos of a run\n.*?```sh\n(.*?)\n```", open(sys.argv[1]).read(), re.S)
-print(m.group(1) if m else "")
-PY
-)
+block=$(readme_block "Videos of a run")
 [ -n "$block" ] || fail "the README has no 'Videos of a run' block"
-mkdir -p "$tmp/w/build/release" "$tmp/w/output"
-cp -r scenarios meshes hardware "$tmp/w/"
-ln -s "$exe" "$tmp/w/build/release/blaberus"
+readme_workspace "$tmp/w"
 (cd "$tmp/w" && bash -e -c "$block") >"$tmp/readme.out" 2>&1 || fail "the README's video block failed: $(tail -20 "$tmp/readme.out")"
 # 2 s logged at 100 Hz (0 to 1.99 s) at 15 fps, real time: frames at 0, 1/15, ... 1.933 s.
 check_video "$tmp/w/output/walk.mp4" 30 480 360 2.0

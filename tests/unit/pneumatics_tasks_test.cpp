@@ -55,10 +55,15 @@ TEST(PneumaticScenarios, JointStepTracksAndTheReflexCutsTheDelay) {
 
 // Both runs start vented, so every muscle begins pushed shorter than it is free and buckles: the
 // reflex must cut the time the RF lines spend buckled (figures 83-86's cause).
+// 3 s of a tensioning_reflex scenario at the robot file's collapse force: the worst RF line's
+// buckled time [%] without and with the reflex.
+std::pair<double, double> buckled_without_and_with(const std::string& scenario) {
+  const auto m = run_scenario(scenario, "--set walking.duration=3s --set 'tensioning_reflex.collapse_scales=[1]'");
+  return {value(m, "RF time buckled, worst line, without the reflex, collapse x1"), value(m, "RF time buckled, worst line, with the reflex, collapse x1")};
+}
+
 TEST(PneumaticScenarios, TensioningReflexCutsTheTimeTheRFMusclesSpendBuckled) {
-  const auto m = run_scenario("tensioning_reflex", "--set walking.duration=3s --set 'tensioning_reflex.collapse_scales=[1]'");
-  const double without = value(m, "RF time buckled, worst line, without the reflex, collapse x1");
-  const double with = value(m, "RF time buckled, worst line, with the reflex, collapse x1");
+  const auto [without, with] = buckled_without_and_with("tensioning_reflex");
   EXPECT_GT(without, 5.0);
   EXPECT_LT(with, 0.6 * without);
 }
@@ -67,9 +72,7 @@ TEST(PneumaticScenarios, TensioningReflexCutsTheTimeTheRFMusclesSpendBuckled) {
 // seed's figures were made with: its lines buckle less often than the PD's, and the reflex still
 // keeps them from it.
 TEST(PneumaticScenarios, TensioningReflexOnTheSeedPresetCutsTheBuckledTimeToo) {
-  const auto m = run_scenario("seed_tensioning_reflex", "--set walking.duration=3s --set 'tensioning_reflex.collapse_scales=[1]'");
-  const double without = value(m, "RF time buckled, worst line, without the reflex, collapse x1");
-  const double with = value(m, "RF time buckled, worst line, with the reflex, collapse x1");
+  const auto [without, with] = buckled_without_and_with("seed_tensioning_reflex");
   EXPECT_GT(without, 2.0);
   EXPECT_LT(with, 0.25 * without);
 }

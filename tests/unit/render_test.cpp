@@ -14,6 +14,7 @@
 #include "mesh/robot_meshes.h"
 #include "render/gl_renderer.h"
 #include "render/snapshots.h"
+#include "render_test_robot.h"
 #include "test_support.h"
 
 namespace blaberus {
@@ -21,23 +22,7 @@ namespace {
 
 constexpr double kIn = 0.0254;
 
-struct Fixture {
-  model::Model model;
-  mesh::RobotMeshes meshes;
-  render::RobotPose standing;
-};
-
-const Fixture& robot() {
-  static const Fixture f = [] {
-    dsl::SourceMap sources;
-    const auto cfg = dsl::load_robot(test::robot5_file(), {}, &sources);
-    auto m = model::compile_model(cfg, "", &sources);
-    auto meshes = mesh::load_robot_meshes(cfg, m, &sources);
-    auto pose = render::load_pose(m, test::source_dir() / "scenarios/poses/standing.yaml");
-    return Fixture{std::move(m), std::move(meshes), std::move(pose)};
-  }();
-  return f;
-}
+const test::RenderRobot& robot() { return test::render_robot(); }
 
 render::Timeline still(const render::RobotPose& p) {
   render::Timeline tl;

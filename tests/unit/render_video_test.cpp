@@ -13,28 +13,13 @@
 #include "render/scene.h"
 #include "render/snapshots.h"
 #include "render/video.h"
+#include "render_test_robot.h"
 #include "test_support.h"
 
 namespace blaberus {
 namespace {
 
-struct Fixture {
-  model::Model model;
-  mesh::RobotMeshes meshes;
-  render::RobotPose standing;
-};
-
-const Fixture& robot() {
-  static const Fixture f = [] {
-    dsl::SourceMap sources;
-    const auto cfg = dsl::load_robot(test::robot5_file(), {}, &sources);
-    auto m = model::compile_model(cfg, "", &sources);
-    auto meshes = mesh::load_robot_meshes(cfg, m, &sources);
-    auto pose = render::load_pose(m, test::source_dir() / "scenarios/poses/standing.yaml");
-    return Fixture{std::move(m), std::move(meshes), std::move(pose)};
-  }();
-  return f;
-}
+const test::RenderRobot& robot() { return test::render_robot(); }
 
 // The standing pose, its body walking 0.5 m/s along x with every joint swinging by `swing`
 // [rad]: feet that move.

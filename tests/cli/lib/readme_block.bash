@@ -1,0 +1,20 @@
+# Running a README block as a new user would: the first ```sh block under a "### <heading>" line,
+# in a scratch copy of the shipped data with the binary under test as ./build/release/blaberus.
+# Needs $root and $exe (preamble.bash).
+
+# Prints the block under `### $1` (nothing when the README has none).
+readme_block() {
+  python3 - "$root/README.md" "$1" <<'PY'
+import re, sys
+text, heading = open(sys.argv[1]).read(), sys.argv[2]
+m = re.search(r"\n### " + re.escape(heading) + r"\n.*?```sh\n(.*?)\n```", text, re.S)
+print(m.group(1) if m else "")
+PY
+}
+
+# A scratch working copy in $1: scenarios, meshes and hardware copied, output/ made, the binary linked.
+readme_workspace() {
+  mkdir -p "$1/build/release" "$1/output"
+  cp -r "$root/scenarios" "$root/meshes" "$root/hardware" "$1/"
+  ln -s "$exe" "$1/build/release/blaberus"
+}
