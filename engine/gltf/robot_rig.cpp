@@ -69,7 +69,9 @@ class LegBuilder {
 Rig build_rig(const model::Model& m) {
   using kinematics::Segment;
   Rig rig;
-  rig.nodes.push_back(RigNode{.name = "body"});
+  RigNode body;
+  body.name = "body";
+  rig.nodes.push_back(body);
   for (const auto& leg : m.legs) {
     RigNode ln;
     ln.name = leg.name;

@@ -100,7 +100,9 @@ const RecordedWalk& recorded_walk() {
     const auto model = tasks::compile_and_validate(loaded);
     const auto plan = assemble::plan_gait(loaded, model);
     record::SignalRegistry registry;
-    assemble::ControllerRun run(loaded, model, plan, registry, {.log_decimation = 1, .keep = {"joint.*.*.q_des"}});
+    assemble::RecordingOptions recording;
+    recording.keep = {"joint.*.*.q_des"};
+    assemble::ControllerRun run(loaded, model, plan, registry, recording);
     RecordedWalk r;
     const auto& world = dynamic_cast<assemble::BulletRig&>(run.rig()).bullet->world();
     r.body = world.body_pose();
