@@ -50,7 +50,6 @@ StanceController::StanceController(const model::Model& model, const pneumatics::
   torque_.assign(nj, 0.0);
   stiffness_.assign(nj, 0.0);
   have_q_.assign(nj, 0);
-  volume_.assign(at(pm.line_count()), 0.0);
   p_gauge_.assign(at(pm.line_count()), std::numeric_limits<double>::quiet_NaN());
   demand_.assign(at(pm.line_count()), 0.0);
   force_mode_.assign(nl, 0);

@@ -116,7 +116,7 @@ class StanceController {
   double mass_ = 0;
   double foot_ground_force(int leg, const Eigen::Vector3d& normal) const;
 
-  std::vector<double> q_, qdot_, volume_, demand_, torque_, stiffness_, p_gauge_;
+  std::vector<double> q_, qdot_, demand_, torque_, stiffness_, p_gauge_;
   std::vector<char> have_q_, force_mode_, target_stance_;
   std::vector<double> w_;  // per leg, blend weight towards stance
   std::vector<Eigen::Vector3d> feet_, target_feet_;

@@ -50,6 +50,14 @@ plot::Figure numeric_figure(const StudyPlan& plan, const std::vector<SummaryRow>
   return f;
 }
 
+// The position of `s` in `v`, appended when new (categories and series in order of appearance).
+int index_of(std::vector<std::string>& v, const std::string& s) {
+  const auto it = std::find(v.begin(), v.end(), s);
+  if (it != v.end()) return static_cast<int>(it - v.begin());
+  v.push_back(s);
+  return static_cast<int>(v.size()) - 1;
+}
+
 // Categorical x: the combinations of the x keys' values side by side (named ticks), one marker
 // series per combination of the other keys, nudged apart within a category so none hides another.
 plot::Figure category_figure(const StudyPlan& plan, const std::vector<SummaryRow>& rows, std::size_t m, std::vector<double>& failed_x) {
@@ -61,16 +69,10 @@ plot::Figure category_figure(const StudyPlan& plan, const std::vector<SummaryRow
     for (const auto& key : x_keys)
       for (const auto& s : r.v->settings)
         if (s.key == key) cat += (cat.empty() ? "" : ", ") + short_value(s.value);
-    std::string ser;  // values only: the keys are said once, in the title
+    std::string ser;  // values only: the keys are said once, in the x label
     for (const auto& s : r.v->settings)
       if (std::find(x_keys.begin(), x_keys.end(), s.key) == x_keys.end()) ser += (ser.empty() ? "" : " / ") + short_value(s.value);
-    auto index = [](std::vector<std::string>& v, const std::string& s) {
-      const auto it = std::find(v.begin(), v.end(), s);
-      if (it != v.end()) return static_cast<int>(it - v.begin());
-      v.push_back(s);
-      return static_cast<int>(v.size()) - 1;
-    };
-    at.emplace_back(index(categories, cat), index(series, ser));
+    at.emplace_back(index_of(categories, cat), index_of(series, ser));
   }
   plot::Figure f;
   f.width_px = 1500;  // room for the category names under the plot and the legend beside it
