@@ -36,8 +36,20 @@ blaberus_module(assemble DEPS blaberus_sim blaberus_control blaberus_record blab
 blaberus_module(tasks DEPS blaberus_assemble blaberus_analysis blaberus_kinematics blaberus_ik blaberus_gait blaberus_record blaberus_plot
                 blaberus_render blaberus_control)
 
+# A finished run as animated glTF: the renderer's reading of the signals, the Bullet plant's
+# terrain, tinygltf (Debian's libtinygltf-dev) for the document and the .glb container.
+blaberus_module(gltf DEPS blaberus_render blaberus_sim TinyGLTF::TinyGLTF)
+
+# report.html: report.md through cmark-gfm (Debian's libcmark-gfm-dev: GitHub's CommonMark with
+# tables), the run's glTF embedded as base64 (libsodium), the replay script found in engine/web/dist.
+pkg_check_modules(CMARK_GFM REQUIRED IMPORTED_TARGET libcmark-gfm)
+find_library(CMARK_GFM_EXTENSIONS cmark-gfm-extensions REQUIRED)
+pkg_check_modules(SODIUM_HTML REQUIRED IMPORTED_TARGET libsodium)
+blaberus_module(html DEPS blaberus_gltf PkgConfig::CMARK_GFM ${CMARK_GFM_EXTENSIONS} PkgConfig::SODIUM_HTML)
+target_compile_definitions(blaberus_html PRIVATE BLABERUS_WEB_DIST="${PROJECT_SOURCE_DIR}/engine/web/dist")
+
 # Design-variant studies: variants as child processes of the engine's own executable.
-blaberus_module(study DEPS blaberus_tasks blaberus_plot blaberus_render)
+blaberus_module(study DEPS blaberus_tasks blaberus_plot blaberus_render blaberus_html)
 if(BLABERUS_MPI)
   find_package(MPI COMPONENTS CXX)
   if(MPI_CXX_FOUND)
@@ -48,12 +60,8 @@ if(BLABERUS_MPI)
   endif()
 endif()
 
-# A finished run as animated glTF: the renderer's reading of the signals, the Bullet plant's
-# terrain, tinygltf (Debian's libtinygltf-dev) for the document and the .glb container.
-blaberus_module(gltf DEPS blaberus_render blaberus_sim TinyGLTF::TinyGLTF)
-
 add_library(blaberus_engine INTERFACE)
-target_link_libraries(blaberus_engine INTERFACE blaberus_tasks blaberus_urdf blaberus_gltf blaberus_study)
+target_link_libraries(blaberus_engine INTERFACE blaberus_tasks blaberus_urdf blaberus_gltf blaberus_html blaberus_study)
 
 add_executable(blaberus cli/main.cpp)
 file(GLOB cli_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")

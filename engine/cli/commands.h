@@ -29,6 +29,7 @@ struct RunArgs {
   bool quiet = false;          // nothing on success, no progress
   double progress_every = 5;   // seconds between progress lines when stderr is not a terminal
   bool dry_run = false;        // backend hardware: run the loop with every output held closed
+  std::string replay_script;   // report.html loads this shared script (relative to the run folder); a study's variants
 };
 std::filesystem::path run_scenario(const RunArgs& args);
 }  // namespace blaberus::cli

@@ -1,5 +1,6 @@
 // blaberus export urdf: the robot model as URDF for ROS tools.
 // blaberus export gltf: a finished run as an animated binary glTF (gltf/run_export.h).
+// blaberus export html: a run folder's report.html written again (html/run_report_html.h).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -12,6 +13,7 @@
 #include "dsl/quantity_types.h"
 #include "dsl/scenario.h"
 #include "gltf/run_export.h"
+#include "html/run_report_html.h"
 #include "mesh/robot_meshes.h"
 #include "urdf/urdf_export.h"
 
@@ -78,6 +80,17 @@ void run_gltf(const GltfArgs& a) {
              sum.ground, glb.size() / 1e3, secs);
 }
 
+void run_html(const std::string& run) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!std::filesystem::is_directory(run))
+    throw InputError(SourceLoc{run, 0, 0}, "", "no run folder here", "give a folder written by blaberus run");
+  const auto sum = html::write_run_report_html(run);
+  for (const auto& n : sum.notes) fmt::print(stderr, "warning: {}\n", n);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  fmt::print("{}/report.html: {}, {:.1f} kB in {:.2f} s{}\n", run, sum.replay ? "with the 3-D replay" : sum.why_no_replay, sum.bytes / 1e3, secs,
+             sum.script_present ? "" : " (no replay script: run bash engine/tools/install-web.sh)");
+}
+
 }  // namespace
 
 void add_export_command(CLI::App& app) {
@@ -104,6 +117,13 @@ void add_export_command(CLI::App& app) {
   gl->add_flag("--ground", g->ground, "add the ground: a plane, or the run's terrain (step, waves, heightfield)");
   gl->add_flag("--foot-paths", g->foot_paths, "add each foot's recorded path as a line strip");
   gl->callback([g] { run_gltf(*g); });
+
+  auto h = std::make_shared<std::string>();
+  auto* ht = c->add_subcommand("html", "Write a run folder's report.html again: report.md's content and a 3-D replay of the run with plots\n"
+                                       "(opens from disk, no network). Runs write it themselves; this is for older runs or after install-web.sh.\n"
+                                       "Example: blaberus export html output/RUN");
+  ht->add_option("run", *h, "a run folder")->required();
+  ht->callback([h] { run_html(*h); });
 }
 
 }  // namespace blaberus::cli

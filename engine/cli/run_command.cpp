@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "common/version.h"
 #include "dsl/scenario.h"
+#include "html/run_report_html.h"
 #include "model/model.h"
 #include "record/run_folder.h"
 #include "study/study_runner.h"
@@ -19,6 +20,22 @@ std::atomic<bool> g_stop{false};
 // Ctrl-C, and SIGTERM from Slurm, CI or `timeout`: the run stops at the next control tick,
 // closes its files, writes its report and is marked interrupted.
 extern "C" void on_stop_signal(int) { g_stop = true; }
+
+// report.html beside report.md. It is derived from the files the run wrote, so a page that
+// cannot be written is a warning, never a failed run.
+void write_report_html(const record::RunFolder& run, const dsl::Scenario& s, const RunArgs& a) {
+  if (!s.output.html_report || !std::filesystem::exists(run.dir() / "report.md")) return;
+  try {
+    html::RunPageOptions o;
+    o.shared_script = a.replay_script;
+    const auto sum = html::write_run_report_html(run.dir(), o);
+    for (const auto& n : sum.notes) fmt::print(stderr, "warning: report.html: {}\n", n);
+    if (!sum.script_present && a.replay_script.empty())
+      fmt::print(stderr, "warning: report.html has no 3-D replay script: run bash engine/tools/install-web.sh\n");
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "warning: report.html not written: {}\n", e.what());
+  }
+}
 
 }  // namespace
 
@@ -47,14 +64,20 @@ std::filesystem::path run_scenario(const RunArgs& a) {
     const bool finished = tasks::run_task(ctx);
     if (!finished || g_stop) {
       run.interrupt();
+      write_report_html(run, loaded.scenario, a);
       throw RunError("interrupted; partial results are in " + run.dir().string());
     }
+    write_report_html(run, loaded.scenario, a);
     run.complete();
   } catch (const RunError& e) {
-    if (run.status() == record::RunStatus::Running) run.fail(e.what());
+    if (run.status() == record::RunStatus::Running) {
+      run.fail(e.what());
+      write_report_html(run, loaded.scenario, a);
+    }
     throw;
   } catch (const std::exception& e) {
     run.fail(e.what());
+    write_report_html(run, loaded.scenario, a);
     throw RunError(e.what());
   }
   if (!a.quiet) fmt::print("complete: {}/report.md\n", run.dir().string());
@@ -71,6 +94,9 @@ void add_run_command(CLI::App& app) {
   c->add_option("--set", args->sets, "override a key: --set key.path=value (repeatable)");
   c->add_flag("--dry-run", args->dry_run, "backend hardware: run the whole loop against the board and log what would be sent, every valve held closed");
   c->add_flag("--quiet", args->quiet, "print nothing on success (and no progress)");
+  // A study's variants share one copy of the replay script in the study folder.
+  c->add_option("--replay-script", args->replay_script, "report.html loads this script, relative to the run folder, instead of a copy")
+      ->group("");
   c->add_option("--progress-every", args->progress_every,
                 "seconds between progress lines when stderr is not a terminal (a log, a batch job)")
       ->capture_default_str()

@@ -108,6 +108,9 @@ struct OutputConfig {
   SignalFormat signals = SignalFormat::Csv;
   std::vector<std::string> joint_angle_conventions;  // checked by the walking task (model/angle_convention.h)
   std::optional<AnimalComparisonConfig> animal_comparison;
+  bool html_report = true;                 // report.html beside report.md (html/run_report_html.h)
+  std::vector<std::string> replay_signals;  // empty: the task's choice
+  Frequency replay_rate{50};
   template <class A>
   void visit(A& a) {
     a.field("figure_formats", figure_formats, "figure files to write: png | svg | pdf");
@@ -116,6 +119,11 @@ struct OutputConfig {
             "walking runs also write joint_angles_<convention>.csv (every joint's angle and target in degrees) in each: engine | appendix | yobotics | cockroach");
     a.field("animal_comparison", animal_comparison,
             "walking runs compare their joint angles with an animal's walking range (seed 9.5): animal_range.csv, figures/animal_range_*.png and report rows");
+    a.field("html_report", html_report,
+            "also write report.html: report.md's content and, for a run that records joint angles, a 3-D replay with plots (opens from disk, no network)");
+    a.field("replay_signals", replay_signals,
+            "signals plotted under the replay, their cursor at the replay's time (at most 4; names as `blaberus signals RUN` lists them); empty: the body height and the figure leg's femur-tibia angle");
+    a.field("replay_rate", replay_rate, "keyframes per second of the replay's animation (at most the log rate is used)", {.min = "1 Hz", .max = "1000 Hz"});
   }
 };
 

@@ -48,9 +48,10 @@ std::vector<double> sample_times(const record::SignalTable& s, const render::Tim
   if (!(end > start))
     throw InputError(SourceLoc{o.to ? "--to" : "--from", 0, 0}, "",
                      fmt::format("the window {:g} s to {:g} s is empty: --to must be after --from", start, end), "");
+  const double gap = o.max_rate && *o.max_rate > 0 ? 1 / *o.max_rate : 0.0;
   std::vector<double> t{start};
   for (double r : s.time())
-    if (r > start + 1e-9 && r < end - 1e-9) t.push_back(r);
+    if (r > start + 1e-9 && r < end - 1e-9 && r - t.back() >= gap - 1e-9 && end - r >= 0.5 * gap) t.push_back(r);
   t.push_back(end);
   return t;
 }

@@ -17,6 +17,7 @@ struct ExportOptions {
   std::optional<double> from, to;  // [s] run time; default the run's first and last sample
   bool ground = false;             // a ground plane, or the run's terrain when it had one
   bool foot_paths = false;         // leg.<LEG>.foot.x|y|z as line strips in the world
+  std::optional<double> max_rate;  // [Hz] keyframes at most this often (report.html's replay); default every logged row
 };
 
 struct ExportSummary {

@@ -15,6 +15,7 @@
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "html/replay_script.h"
 #include "study/study_summary.h"
 #include "tasks/task.h"
 
@@ -108,6 +109,7 @@ PreparedStudy prepare_study_folder(const StudyPlan& plan, const StudyOptions& o)
   }
   p.layout.dir = p.folder->dir();
   write_file_atomic(p.layout.dir / "study.json", plan_j.dump(2) + "\n");
+  html::copy_replay_script(p.layout.dir);  // before the variants: their report.html pages load it
   p.folder->set_fields({{"task", "study"},
                         {"study_file", plan.file.string()},
                         {"fingerprint", plan.fingerprint},

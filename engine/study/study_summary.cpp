@@ -11,6 +11,7 @@
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "html/study_report_html.h"
 #include "plot/figure.h"
 #include "study/study_figures.h"
 #include "render/image.h"
@@ -169,6 +170,16 @@ SummaryCounts write_summary(const StudyPlan& plan, const StudyLayout& layout, co
   if (fs::exists(layout.dir / "contact_sheet.png")) md += "\n![variants](contact_sheet.png)\n";
   write_file_atomic(layout.dir / "summary.md", md);
   write_file_atomic(layout.dir / "report.md", md);  // what every output folder offers to read first
+  // report.html: the same, and the variants that wrote a page, their replays side by side.
+  std::vector<html::StudyVariantPage> pages;
+  for (const auto& r : rows) {
+    if (!fs::exists(layout.variant_dir(*r.v) / "report.html")) continue;
+    std::string label;
+    for (const auto& st : r.v->settings) label += (label.empty() ? "" : ", ") + st.key + "=" + st.value;
+    pages.push_back({fmt::format("{} ({})", r.v->index, r.v->id.substr(0, 6)), label,
+                     fs::relative(layout.variant_dir(*r.v) / "report.html", layout.dir).generic_string()});
+  }
+  html::write_study_report_html(layout.dir, md, pages);
   return counts;
 }
 

@@ -14,6 +14,7 @@
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "html/study_report_html.h"
 
 extern char** environ;
 
@@ -28,7 +29,9 @@ fs::path self_executable() {
 }
 
 std::vector<std::string> variant_command(const StudyPlan& plan, const Variant& v, const StudyLayout& layout) {
-  std::vector<std::string> argv{self_executable().string(), "run", plan.base.string(), "--out", layout.variant_dir(v).string(), "--quiet"};
+  // The variants' report.html pages share the study folder's copy of the replay script.
+  std::vector<std::string> argv{self_executable().string(), "run", plan.base.string(), "--out", layout.variant_dir(v).string(), "--quiet",
+                                "--replay-script", html::kVariantScript};
   for (const auto& o : overrides_of(plan, v)) {
     argv.push_back("--set");
     argv.push_back(o.path + "=" + o.value);
