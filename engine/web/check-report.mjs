@@ -39,18 +39,16 @@ const browser = await puppeteer.launch({
   executablePath: chromium,
   headless: true,
   args: ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--disable-background-networking',
-         '--disable-component-update', '--no-first-run', '--window-size=1280,900'],
+         '--disable-component-update', '--no-first-run', '--window-size=1280,1000'],
 });
 const failures = [];
 const errors = [];
 try {
   const tab = await browser.newPage();
-  await tab.setViewport({ width: 1280, height: 900 });
+  await tab.setViewport({ width: 1280, height: 1000 });
   tab.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
   tab.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
   tab.on('requestfailed', (r) => errors.push(`failed to load ${r.url()}: ${r.failure()?.errorText}`));
-  // The study page's frames are their own documents: their errors count too.
-  tab.on('frameattached', () => {});
   await tab.goto(pathToFileURL(path.resolve(page)).href, { waitUntil: 'load' });
   await tab.waitForFunction('window.blaberusReplay && (window.blaberusReplay.ready || window.blaberusReplay.error)', { timeout: 60000 });
   const state = await tab.evaluate(() => ({ ready: window.blaberusReplay.ready, error: window.blaberusReplay.error || null,
@@ -60,11 +58,17 @@ try {
   if (!state.replay) failures.push('the page has no replay');
   const measured = [];
   if (!failures.length) {
+    // A study page: the first variant's frame, driven by the page's clock through postMessage.
     const frame = study ? tab.frames().find((f) => f !== tab.mainFrame()) : tab.mainFrame();
     if (!frame) failures.push('the study page shows no variant frame');
-    if (!study) await tab.evaluate(() => window.blaberusReplay.setFollow(false));
-    for (const t of times) {
+    if (frame) await frame.evaluate(() => window.blaberusReplay.setFollow(false));
+    for (const t of frame ? times : []) {
       await tab.evaluate((time) => window.blaberusReplay.seek(time), t);
+      if (study)
+        await frame.waitForFunction((time) => {
+          const r = window.blaberusReplay;
+          return Math.abs(r.time() - r.start - Math.min(time, r.end - r.start)) < 1e-6;
+        }, { timeout: 10000 }, t);
       // Two animation frames: the seek's render, then the composited page for the screenshot.
       await tab.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
       const image = frame && await frame.evaluate(() => window.blaberusReplay.robotImage(160, 120));

@@ -136,7 +136,7 @@ async function runPage(data, embedded) {
   }
   player.seek(start);
   exposeState({
-    ready: true, replay: true, start, end,
+    ready: true, replay: true, start, end, time: () => player.time,
     seek: (t) => player.seek(t), play: () => player.play(true), pause: () => player.play(false),
     setFollow: (on) => { view.follow = on; }, robotImage: (w, h) => view.robotImage(w, h),
   });
@@ -170,7 +170,7 @@ function studyPage(data) {
     if (m.blaberus !== 'ready') return;
     for (const [name, f] of frames) if (f.contentWindow === e.source) durations.set(name, m.duration);
     setEnd();
-    if ([...frames.keys()].every((n) => durations.has(n))) exposeState({ ready: true });
+    if ([...frames.keys()].every((n) => durations.has(n))) exposeState({ ready: true, start: 0, end: duration });
   });
   const show = (v, on) => {
     if (on && !frames.has(v.name)) {
