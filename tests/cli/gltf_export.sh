@@ -15,10 +15,7 @@ block=$(readme_block 'glTF export: `blaberus export gltf`')
 [ -n "$block" ] || fail "the README has no block under '### glTF export: \`blaberus export gltf\`'"
 grep -q "export gltf" <<<"$block" || fail "the README's glTF block does not run export gltf"
 work="$tmp/work"
-readme_workspace "$work"
-mkdir -p "$work/engine"
-ln -s "$root/engine/web" "$work/engine/web"
-(cd "$work" && printf '%s\n' "$block" >block.sh && bash -e block.sh >block.out 2>&1) ||
+readme_run_block_with_web "$block" "$work" ||
   fail "the README's glTF block failed: $(tail -n 20 "$work/block.out")"
 grep -q "gltf_walk.glb: 0 errors" "$work/block.out" || fail "the README's block: validator report: $(tail -n 5 "$work/block.out")"
 run="$work/output/gltf_walk"

@@ -16,10 +16,7 @@ command -v chromium >/dev/null || fail "chromium is not installed (apt-get insta
 block=$(readme_block 'Watching a run: `report.html`')
 [ -n "$block" ] || fail "the README has no block under '### Watching a run: \`report.html\`'"
 work="$tmp/work"
-readme_workspace "$work"
-mkdir -p "$work/engine"
-ln -s "$root/engine/web" "$work/engine/web"
-(cd "$work" && printf '%s\n' "$block" >block.sh && bash -e block.sh >block.out 2>&1) ||
+readme_run_block_with_web "$block" "$work" ||
   fail "the README's report.html block failed: $(tail -n 20 "$work/block.out")"
 run="$work/output/watch"
 python3 - "$work/block.out" <<'PY' || fail "the README block's measurements: $(tail -n 3 "$work/block.out")"

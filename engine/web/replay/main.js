@@ -110,6 +110,7 @@ async function runPage(data, embedded) {
     if (controls) controls.show(t, playing);
   };
   const player = new Player(start, end, draw);
+  let followBox = null;
   if (!embedded) {
     controls = new Controls(section, start, end, data.step || 0.01, (t) => player.seek(t), (on) => player.play(on));
     controls.speed.addEventListener('change', () => { player.speed = controls.rate; });
@@ -117,6 +118,7 @@ async function runPage(data, embedded) {
     const box = element('input', { type: 'checkbox' });
     box.checked = true;
     box.addEventListener('change', () => { view.follow = box.checked; });
+    followBox = box;
     follow.append(box, document.createTextNode(' follow the body'));
     controls.bar.appendChild(follow);
     const plotArea = element('div', { class: 'replay-plots' });
@@ -138,7 +140,7 @@ async function runPage(data, embedded) {
   exposeState({
     ready: true, replay: true, start, end, time: () => player.time,
     seek: (t) => player.seek(t), play: () => player.play(true), pause: () => player.play(false),
-    setFollow: (on) => { view.follow = on; }, robotImage: (w, h) => view.robotImage(w, h),
+    setFollow: (on) => { view.follow = on; if (followBox) followBox.checked = on; }, robotImage: (w, h) => view.robotImage(w, h),
   });
 }
 

@@ -18,3 +18,12 @@ readme_workspace() {
   cp -r "$root/scenarios" "$root/meshes" "$root/hardware" "$1/"
   ln -s "$exe" "$1/build/release/blaberus"
 }
+
+# Runs block $1 as written in a fresh workspace $2 that also sees engine/web (the node tools the
+# README's blocks call); its output in $2/block.out. Returns the block's exit status.
+readme_run_block_with_web() {
+  readme_workspace "$2"
+  mkdir -p "$2/engine"
+  ln -s "$root/engine/web" "$2/engine/web"
+  (cd "$2" && printf '%s\n' "$1" >block.sh && bash -e block.sh >block.out 2>&1)
+}
