@@ -7,6 +7,7 @@
 // switching valves integrated at 0.1 ms, P control, eq. 40) runs through the same chain.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -16,6 +17,7 @@
 #include "assemble/controller_run.h"
 #include "assemble/scenario_pneumatics.h"
 #include "record/signal_scheme.h"
+#include "standing_start.h"
 #include "tasks/task.h"
 
 namespace {
@@ -56,6 +58,9 @@ void BM_WalkingFullChainBulletSeedPreset(benchmark::State& state) { walk(state, 
 BENCHMARK(BM_WalkingFullChainBullet)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_WalkingFullChainBulletSeedPreset)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// Joints at mid range put the front feet several centimetres above the others: this robot drops
+// onto its middle and rear feet and rocks there, pitching 3-11 degrees (kept as the figure the
+// README's history compares; BM_RigidOnlyStandingBullet stands on six feet).
 void BM_RigidOnlyBullet(benchmark::State& state) {
   const auto& loaded = scenario();
   const auto model = tasks::compile_and_validate(loaded);
@@ -82,6 +87,36 @@ void BM_RigidOnlyBullet(benchmark::State& state) {
   state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RigidOnlyBullet)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The same world with the robot really standing: the walking run's start pose on all six feet
+// (bench::standing_start), held there by the same PD torque plus the inverse statics' standing
+// torques; the twin of BM_RigidOnlyMuJoCo (mujoco_bench.cpp). sag_1s_mm: the body height after
+// 1 s against the start (feet just touching), tilt_deg: the body's tilt at the end.
+void BM_RigidOnlyStandingBullet(benchmark::State& state) {
+  const auto& loaded = bench::standing_scenario();
+  const auto model = tasks::compile_and_validate(loaded);
+  const auto pm = assemble::scenario_pneumatics(loaded, model, false);
+  auto rig = assemble::make_bullet_rig(loaded, model, &pm);
+  const auto& start = bench::standing_start();
+  std::vector<double> tau(start.q.size());
+  double simulated = 0, sag = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    sim::BulletWorld world(rig->dynamics, assemble::bullet_world_options(loaded.scenario.dynamics), rig->ground);
+    world.set_state(start.body, start.q);
+    state.ResumeTiming();
+    for (int k = 0; k < 2000; ++k) {
+      if (k == 1000) sag = world.body_pose().translation().z() - start.body.translation().z();
+      for (std::size_t j = 0; j < tau.size(); ++j) tau[j] = start.hold[j] + 40.0 * (start.q[j] - world.q(static_cast<int>(j))) - 0.5 * world.qdot(static_cast<int>(j));
+      world.step(1e-3, tau, Eigen::Vector3d::Zero());
+    }
+    simulated += 2.0;
+    state.counters["sag_1s_mm"] = sag * 1e3;
+    state.counters["tilt_deg"] = std::acos(std::clamp(world.body_pose().rotation()(2, 2), -1.0, 1.0)) * 180 / M_PI;
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RigidOnlyStandingBullet)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // The same walk without the pneumatic chain: the full chain's own desired joint angles (recorded
 // once, every control tick, from the same start) tracked by a PD torque on the same world. A
