@@ -156,6 +156,11 @@ MujocoRobot build() {
   const int base = mj_name2id(m, mjOBJ_BODY, "base_link");
   if (base < 0) throw std::runtime_error("no base_link body");
   for (int i = 0; i < 3; ++i) m->body_ipos[3 * base + i] = rd.body_com[i];
+  {  // the constants the compiler derived from the old centre of mass (inverse weights, ...)
+    mjData* d0 = mj_makeData(m);
+    mj_setConst(m, d0);
+    mj_deleteData(d0);
+  }
   r.engine_mass = model.total_mass;
 
   for (const auto& leg : model.legs)
