@@ -15,8 +15,8 @@
 //     floating base), mj_saveLastXML writes the compiled model back as MJCF;
 //  3. the MJCF text gets a <freejoint/> in the root body and a ground plane in the worldbody, and
 //     is loaded again. Every link stays a body with its mass and inertia (the feet's fixed joints
-//     make bodies without joints, which the exported URDF gives no inertial and MuJoCo 3.7 g
-//     each), the body keeps its 10 kg: 14.99 kg in all against the engine's 14.97.
+//     make bodies without joints and, as in the URDF, without mass), the body keeps its 10 kg:
+//     the engine model's 14.97 kg in all.
 // After compiling: the robot's geoms meet the plane but not each other (as the Bullet world: no
 // self-collision), the body's centre of mass is put where the robot file has it (the URDF
 // exporter writes the body's inertial at the body origin), gravity and friction are the
@@ -133,6 +133,11 @@ MujocoRobot build() {
   mj_deleteModel(welded);
   if (!saved) throw std::runtime_error(std::string("mj_saveLastXML: ") + error);
   std::string mjcf = read_text(dir / "welded.xml");
+  // The saved <compiler> drops inertiafromgeom="false", and the reloaded MJCF would give the
+  // foot links (no inertial in the URDF) their meshes' mass, 3.7 g each.
+  const auto compiler = mjcf.find("<compiler ");
+  if (compiler == std::string::npos) throw std::runtime_error("MJCF has no <compiler>");
+  mjcf.insert(compiler + 10, "inertiafromgeom=\"false\" ");
   mjcf = insert_after_tag(mjcf, "<body name=\"base_link\"", "\n      <freejoint name=\"base_free\"/>");
   mjcf = insert_after_tag(mjcf, "<worldbody", "\n    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" contype=\"1\" conaffinity=\"1\"/>");
   write_text(dir / "robot.xml", mjcf);
@@ -228,7 +233,7 @@ void BM_RigidOnlyMuJoCo(benchmark::State& state) {
   // It has to be the robot of BM_RigidOnlyStandingBullet and it has to stand: the mass within 1 %
   // of the engine model's; from the start (feet just touching) the body settles into its stance
   // within 1 s, no more than 15 mm lower, and then stays: under 1 mm between 1 s and 2 s, tilted
-  // under 2 degrees. (Measured: 10.6 mm, most of it in the first 0.2 s, then still; the Bullet
+  // under 2 degrees. (Measured: 11.5 mm, most of it in the first 0.2 s, then still; the Bullet
   // twin settles 5.7 mm. The inverse statics' torques are for the foot points, MuJoCo's feet
   // touch with their meshes, so the PD takes up a little more.)
   const double mass = mj_getTotalmass(r.m);
@@ -263,6 +268,7 @@ void BM_RigidOnlyMuJoCo(benchmark::State& state) {
   state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
   state.counters["body_z_end_in"] = d->qpos[2] / 0.0254;
   state.counters["sag_1s_mm"] = sag * 1e3;
+  state.counters["creep_next_1s_mm"] = creep * 1e3;
   state.counters["tilt_deg"] = tilt;
   state.counters["contacts"] = d->ncon;
   state.counters["mass_kg"] = mass;
