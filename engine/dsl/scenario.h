@@ -122,7 +122,7 @@ struct OutputConfig {
     a.field("html_report", html_report,
             "also write report.html: report.md's content and, for a run that records joint angles, a 3-D replay with plots (opens from disk, no network)");
     a.field("replay_signals", replay_signals,
-            "signals plotted under the replay, their cursor at the replay's time (at most 4; names as `blaberus signals RUN` lists them); empty: the body height and the figure leg's femur-tibia angle");
+            "signals plotted under the replay, their cursor at the replay's time (at most 4; names as `blaberus signals RUN` lists them); empty: the body height (the figure leg's beta angle when the body is held) and the figure leg's femur-tibia angle");
     a.field("replay_rate", replay_rate, "keyframes per second of the replay's animation (at most the log rate is used)", {.min = "1 Hz", .max = "1000 Hz"});
   }
 };

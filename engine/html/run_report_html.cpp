@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <sodium.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -64,8 +65,9 @@ nlohmann::json plot_signal(const record::SignalTable& table, const record::Signa
   return {{"name", c.name}, {"unit", unit}, {"t", std::move(t)}, {"v", std::move(v)}};
 }
 
-// The signals to plot: the scenario's list, or the body height and the figure leg's femur-tibia
-// angle (whichever the run has; else its first joint angle).
+// The signals to plot: the scenario's list, or the body height (the figure leg's beta angle when
+// the body is held, as in air walking) and the figure leg's femur-tibia angle (whichever the run
+// has; else its first joint angle).
 std::vector<std::string> chosen_signals(const dsl::Scenario& s, const record::SignalTable& table, std::vector<std::string>& notes) {
   std::vector<std::string> names;
   if (!s.output.replay_signals.empty()) {
@@ -81,7 +83,15 @@ std::vector<std::string> chosen_signals(const dsl::Scenario& s, const record::Si
     }
     return names;
   }
-  for (const std::string n : {std::string("body.z"), record::joint_signal(s.walking.figure_leg + ".ft", "q")})
+  auto varies = [&](const std::string& n) {
+    const auto* c = table.find(n);
+    if (!c) return false;
+    const auto [lo, hi] = std::minmax_element(c->values.begin(), c->values.end());
+    return lo != c->values.end() && *hi - *lo > 1e-9;
+  };
+  const std::string leg = s.walking.figure_leg;
+  for (const std::string n : {varies("body.z") ? std::string("body.z") : record::joint_signal(leg + ".beta", "q"),
+                              record::joint_signal(leg + ".ft", "q")})
     if (table.find(n)) names.push_back(n);
   if (names.empty())
     for (const auto& c : table.columns())

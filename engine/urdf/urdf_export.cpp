@@ -244,10 +244,12 @@ std::string export_urdf(const model::Model& m, const mesh::RobotMeshes& meshes, 
     const double mb = m.total_mass - legs_mass;
     if (mb > 0) {
       const Eigen::Vector3d d = box.sizes();
+      // At the body's own centre of mass (body.com; over the rear legs on Robot V), as the Bullet plant has it.
+      const Eigen::Vector3d c = m.body_com;
       inert = fmt::format(
-          "    <inertial>\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <mass value=\"{:.9g}\"/>\n"
+          "    <inertial>\n      <origin xyz=\"{:.9g} {:.9g} {:.9g}\" rpy=\"0 0 0\"/>\n      <mass value=\"{:.9g}\"/>\n"
           "      <inertia ixx=\"{:.9g}\" ixy=\"0\" ixz=\"0\" iyy=\"{:.9g}\" iyz=\"0\" izz=\"{:.9g}\"/>\n    </inertial>\n",
-          mb, mb * (d.y() * d.y() + d.z() * d.z()) / 12, mb * (d.x() * d.x() + d.z() * d.z()) / 12, mb * (d.x() * d.x() + d.y() * d.y()) / 12);
+          c.x(), c.y(), c.z(), mb, mb * (d.y() * d.y() + d.z() * d.z()) / 12, mb * (d.x() * d.x() + d.z() * d.z()) / 12, mb * (d.x() * d.x() + d.y() * d.y()) / 12);
     }
     links += link_xml(body, inert);
   }

@@ -18,8 +18,8 @@
 //     make bodies without joints and, as in the URDF, without mass), the body keeps its 10 kg:
 //     the engine model's 14.97 kg in all.
 // After compiling: the robot's geoms meet the plane but not each other (as the Bullet world: no
-// self-collision), the body's centre of mass is put where the robot file has it (the URDF
-// exporter writes the body's inertial at the body origin), gravity and friction are the
+// self-collision), the body's centre of mass is put where the robot file has it (where the URDF
+// exporter now writes the body's inertial too, to 9 digits), gravity and friction are the
 // scenario's, contacts are stiffer than MuJoCo's default (below). Solver and integrator are
 // MuJoCo's defaults (Newton, Euler); collision shapes are the exported meshes' convex hulls
 // (Bullet: spheres at the feet, capsules, a box).

@@ -31,6 +31,12 @@ PY
 for t in 0.5 1.5; do
   [ "$(head -c 8 "$run/screenshots/replay_${t}s.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] || fail "no PNG screenshot at $t s"
 done
+python3 - "$run/report.html" <<'PY' || fail "the ground walking page's default plots"
+import json, re, sys
+page = open(sys.argv[1]).read()
+data = json.loads(re.search(r'<script type="application/json" id="blaberus-replay-data">(.*?)</script>', page, re.S).group(1))
+assert [s["name"] for s in data["signals"]] == ["body.z", "joint.RF.ft.q"], [s["name"] for s in data["signals"]]
+PY
 cmp -s "$run/blaberus-replay.js" "$root/engine/web/dist/blaberus-replay.js" || fail "the run folder's script is not a copy of engine/web/dist's"
 grep -q '<script src="blaberus-replay.js"></script>' "$run/report.html" || fail "the run's page does not load the script beside it"
 

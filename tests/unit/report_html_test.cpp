@@ -147,6 +147,18 @@ TEST_F(RunReportHtml, ThePageHoldsTheReportTheRunsGlbAtTheReplayRateAndThePlotte
   }
 }
 
+TEST_F(RunReportHtml, ByDefaultTheBodyHeightIsPlottedUnlessTheBodyIsHeld) {
+  const auto run = dir_ / "air";
+  const auto r = test::run_cli("run scenarios/air_walking_tripod.yaml --out '" + run.string() +
+                               "' --set walking.duration=1s --set walking.settle=0.5s --set render=null --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto data = page_data(read(run / "report.html"));
+  ASSERT_EQ(data["signals"].size(), 2u);
+  EXPECT_EQ(data["signals"][0]["name"], "joint.RF.beta.q");  // air walking holds the body: its height is flat
+  EXPECT_EQ(data["signals"][1]["name"], "joint.RF.ft.q");
+  EXPECT_EQ(data["signals"][1]["unit"], "deg");
+}
+
 TEST_F(RunReportHtml, ARunWithoutJointAnglesGetsThePageWithoutAReplayAndSaysWhy) {
   const auto run = dir_ / "workspace";
   const auto r = test::run_cli("run scenarios/workspace_front.yaml --out '" + run.string() + "' --set workspace.samples_per_joint=3 --quiet");

@@ -136,5 +136,19 @@ TEST(Urdf, JointChainsReproduceForwardKinematics) {
   }
 }
 
+TEST(Urdf, TheBodysInertialSitsAtItsCentreOfMassAndTheMassesAddUp) {
+  const std::string xml = export_robot5();
+  const auto m = test::robot5();
+  std::smatch base;
+  ASSERT_TRUE(std::regex_search(xml, base, std::regex(R"re(<link name="base_link">[\s\S]*?<inertial>\s*<origin xyz="([^"]+)")re")));
+  const Eigen::Vector3d com = three(base[1]);
+  EXPECT_LT((com - m.body_com).norm(), 1e-9) << com.transpose() << " against body.com " << m.body_com.transpose();
+  ASSERT_GT(m.body_com.norm(), 0.1);  // Robot V's body centre sits over the rear legs, far from the origin
+  double total = 0;
+  const std::regex mass_re(R"re(<mass value="([^"]+)"/>)re");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), mass_re); it != std::sregex_iterator(); ++it) total += std::stod((*it)[1]);
+  EXPECT_NEAR(total, m.total_mass, 1e-6 * m.total_mass);
+}
+
 }  // namespace
 }  // namespace blaberus
