@@ -90,7 +90,7 @@ std::vector<std::string> chosen_signals(const dsl::Scenario& s, const record::Si
     return lo != c->values.end() && *hi - *lo > 1e-9;
   };
   const std::string leg = s.walking.figure_leg;
-  for (const std::string n : {varies("body.z") ? std::string("body.z") : record::joint_signal(leg + ".beta", "q"),
+  for (const std::string& n : {varies("body.z") ? std::string("body.z") : record::joint_signal(leg + ".beta", "q"),
                               record::joint_signal(leg + ".ft", "q")})
     if (table.find(n)) names.push_back(n);
   if (names.empty())
