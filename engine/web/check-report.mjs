@@ -1,8 +1,8 @@
 // Opens a report.html in Debian's headless chromium (through puppeteer-core, which downloads no
 // browser) from disk, with no flag that loosens file access, and checks what a reader would
 // see: the page logs no error and loads every resource; its replay gets ready; at each of the
-// given run times the robot is drawn (it covers part of the view, not a blank canvas) and the
-// poses differ between the first and the last time. Saves a screenshot per time.
+// given run times the robot is drawn (alone, it covers part of the view) and the visible canvas
+// is not blank, and both differ between the first and the last time. Saves a screenshot per time.
 //   node engine/web/check-report.mjs RUN/report.html --times 0.8,1.6 [--screenshots DIR] [--study]
 // Prints one JSON line of what it measured; exit 0 when every check holds, 1 when one fails
 // (naming it), 2 on bad arguments.
@@ -71,24 +71,36 @@ try {
         }, { timeout: 10000 }, t);
       // Two animation frames: the seek's render, then the composited page for the screenshot.
       await tab.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-      const image = frame && await frame.evaluate(() => window.blaberusReplay.robotImage(160, 120));
+      const robot = frame && await frame.evaluate(() => window.blaberusReplay.robotImage(160, 120));
+      const canvas = frame && await frame.evaluate(() => window.blaberusReplay.canvasImage(160, 120));
       if (shots) await tab.screenshot({ path: path.join(shots, `replay_${t}s.png`) });
-      measured.push({ t, covered: image ? image.covered : 0, grey: image ? image.grey : [] });
+      measured.push({ t, covered: robot ? robot.covered : 0, grey: robot ? robot.grey : [],
+                      canvas: canvas ? canvas.covered : 0, canvasGrey: canvas ? canvas.grey : [] });
     }
   }
-  for (const m of measured)
+  // The robot alone must cover part of the view, and the visible canvas must not be blank.
+  for (const m of measured) {
     if (!(m.covered > 0.01)) failures.push(`at ${m.t} s the robot covers ${(100 * m.covered).toFixed(2)} % of the view: not drawn`);
+    if (!(m.canvas > 0.05)) failures.push(`at ${m.t} s only ${(100 * m.canvas).toFixed(2)} % of the replay's canvas is not background: blank`);
+  }
+  const differing = (a, b) => {
+    let n = 0;
+    for (let i = 0; i < a.length; ++i) if (Math.abs(a[i] - b[i]) > 24) n += 1;
+    return n / Math.max(1, a.length);
+  };
   let changed = 0;
+  let canvasChanged = 0;
   if (measured.length >= 2) {
-    const a = measured[0].grey;
-    const b = measured[measured.length - 1].grey;
-    for (let i = 0; i < a.length; ++i) if (Math.abs(a[i] - b[i]) > 24) changed += 1;
-    changed /= Math.max(1, a.length);
-    if (!(changed > 0.002)) failures.push(`the pose at ${times[0]} s and ${times[times.length - 1]} s look the same (${(100 * changed).toFixed(3)} % of pixels differ)`);
+    const [first, last] = [measured[0], measured[measured.length - 1]];
+    changed = differing(first.grey, last.grey);
+    canvasChanged = differing(first.canvasGrey, last.canvasGrey);
+    if (!(changed > 0.002)) failures.push(`the pose at ${first.t} s and ${last.t} s look the same (${(100 * changed).toFixed(3)} % of pixels differ)`);
+    if (!(canvasChanged > 0.002)) failures.push(`the replay's canvas at ${first.t} s and ${last.t} s looks the same (${(100 * canvasChanged).toFixed(3)} % of pixels differ)`);
   }
   for (const e of errors) failures.push(e);
   console.log(JSON.stringify({ page, start: state.start, end: state.end, errors: errors.length,
-                               covered: measured.map((m) => Number(m.covered.toFixed(4))), changed: Number(changed.toFixed(4)) }));
+                               covered: measured.map((m) => Number(m.covered.toFixed(4))), changed: Number(changed.toFixed(4)),
+                               canvas: measured.map((m) => Number(m.canvas.toFixed(4))), canvas_changed: Number(canvasChanged.toFixed(4)) }));
 } finally {
   await browser.close();
 }

@@ -26,6 +26,7 @@ m = json.loads(line)
 assert m["errors"] == 0, m
 assert len(m["covered"]) == 2 and min(m["covered"]) > 0.01, m   # the robot is drawn at both times
 assert m["changed"] > 0.002, m                                  # and the two poses differ
+assert min(m["canvas"]) > 0.05 and m["canvas_changed"] > 0.002, m  # the visible canvas too
 assert 1.9 < m["end"] <= 2.0, m
 PY
 for t in 0.5 1.5; do
@@ -64,7 +65,7 @@ done
 [ "$n" = 2 ] || fail "the study made $n variant folders"
 grep -q '"kind":"study"' "$tmp/study/report.html" || fail "the study's page holds no variant list"
 out=$(node "$check" "$tmp/study/report.html" --times 0.4,1.2 --study) || fail "the study's page in chromium: $out"
-python3 -c 'import json,sys; m=json.loads(sys.argv[1]); assert m["errors"]==0 and min(m["covered"])>0.01 and m["changed"]>0.002, m' "$out" ||
+python3 -c 'import json,sys; m=json.loads(sys.argv[1]); assert m["errors"]==0 and min(m["covered"])>0.01 and m["changed"]>0.002 and m["canvas_changed"]>0.002, m' "$out" ||
   fail "the study's page: $out"
 
 # No script (engine/web not installed): the page says how to get it, the run still completes.

@@ -140,7 +140,7 @@ async function runPage(data, embedded) {
   exposeState({
     ready: true, replay: true, start, end, time: () => player.time,
     seek: (t) => player.seek(t), play: () => player.play(true), pause: () => player.play(false),
-    setFollow: (on) => { view.follow = on; if (followBox) followBox.checked = on; }, robotImage: (w, h) => view.robotImage(w, h),
+    setFollow: (on) => { view.follow = on; if (followBox) followBox.checked = on; }, robotImage: (w, h) => view.robotImage(w, h), canvasImage: (w, h) => view.canvasImage(w, h),
   });
 }
 

@@ -105,6 +105,28 @@ export class RobotView {
     this.renderer.render(this.scene, this.camera);
   }
 
+  // The visible canvas as drawn now, scaled to w x h: the fraction of pixels that are not the
+  // background and every pixel's grey level (read in the same task as the draw, so the drawing
+  // buffer is still there without preserveDrawingBuffer).
+  canvasImage(w = 160, h = 120) {
+    this.render();
+    const c = document.createElement('canvas');
+    c.width = w;
+    c.height = h;
+    const g = c.getContext('2d', { willReadFrequently: true });
+    g.drawImage(this.renderer.domElement, 0, 0, w, h);
+    const px = g.getImageData(0, 0, w, h).data;
+    const bg = [(BACKGROUND >> 16) & 255, (BACKGROUND >> 8) & 255, BACKGROUND & 255];
+    const grey = new Array(w * h);
+    let drawn = 0;
+    for (let i = 0; i < w * h; ++i) {
+      const [r, gr, b] = [px[4 * i], px[4 * i + 1], px[4 * i + 2]];
+      grey[i] = Math.round((r + gr + b) / 3);
+      if (Math.abs(r - bg[0]) + Math.abs(gr - bg[1]) + Math.abs(b - bg[2]) > 24) drawn += 1;
+    }
+    return { width: w, height: h, covered: drawn / (w * h), grey };
+  }
+
   // The robot alone (ground, grid and foot paths hidden, on black) from the current camera, at
   // w x h: the fraction of pixels it covers and the grey level of every pixel, so a test can
   // tell a drawn robot from a blank canvas and one pose from another.
