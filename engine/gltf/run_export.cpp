@@ -25,10 +25,7 @@ SourceLoc at_file(const record::SignalTable& s) { return SourceLoc{s.source().st
 
 // Every joint of the model must be recorded: a joint held at 0 would be a pose the run never had.
 void require_joint_angles(const model::Model& m, const record::SignalTable& s) {
-  std::vector<std::string> missing;
-  for (const auto& leg : m.legs)
-    for (const auto& j : leg.joints)
-      if (!s.find(record::joint_signal(leg.name + "." + j, "q"))) missing.push_back(record::joint_signal(leg.name + "." + j, "q"));
+  const auto missing = missing_joint_angles(m, s);
   if (missing.empty()) return;
   throw InputError(at_file(s), "", fmt::format("the run records no {} ({} of the model's {} joint angles missing)", missing.front(),
                                                missing.size(), m.joint_count()),
@@ -94,6 +91,14 @@ Ground make_ground(const render::RunRobot& run, const Eigen::AlignedBox2d& area)
 }
 
 }  // namespace
+
+std::vector<std::string> missing_joint_angles(const model::Model& m, const record::SignalTable& s) {
+  std::vector<std::string> missing;
+  for (const auto& leg : m.legs)
+    for (const auto& j : leg.joints)
+      if (!s.find(record::joint_signal(leg.name + "." + j, "q"))) missing.push_back(record::joint_signal(leg.name + "." + j, "q"));
+  return missing;
+}
 
 std::string export_run_glb(const render::RunRobot& run, const record::SignalTable& signals, const ExportOptions& opt,
                            ExportSummary* summary) {

@@ -7,6 +7,7 @@
 // y-up one (x stays forward), so Blender and three.js show the robot upright. No extensions.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "record/signal_table.h"
 #include "render/run_robot.h"
@@ -26,6 +27,9 @@ struct ExportSummary {
   std::size_t nodes = 0, channels = 0, triangles = 0;
   std::string ground;         // what --ground drew, for the command's output
 };
+
+// The model's joint angle signals (joint.<LEG>.<joint>.q) the run does not record, in model order.
+std::vector<std::string> missing_joint_angles(const model::Model& m, const record::SignalTable& signals);
 
 // InputError (exit 2) when the run records no joint angle, lacks one of the model's joints or,
 // with foot_paths, a foot signal (naming the signals file and the missing signals), or when the

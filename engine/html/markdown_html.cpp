@@ -22,20 +22,4 @@ std::string markdown_to_html(const std::string& markdown) {
   return html;
 }
 
-std::string escape(const std::string& text) {
-  std::string s;
-  s.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': s += "&amp;"; break;
-      case '<': s += "&lt;"; break;
-      case '>': s += "&gt;"; break;
-      case '"': s += "&quot;"; break;
-      case '\'': s += "&#39;"; break;
-      default: s += c;
-    }
-  }
-  return s;
-}
-
 }  // namespace blaberus::html

@@ -8,7 +8,4 @@ namespace blaberus::html {
 
 std::string markdown_to_html(const std::string& markdown);
 
-// Text for an HTML element or attribute: & < > " ' escaped.
-std::string escape(const std::string& text);
-
 }  // namespace blaberus::html

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "common/version.h"
+#include "common/xml_escape.h"
 #include "html/markdown_html.h"
 #include "html/replay_script.h"
 
@@ -71,17 +72,17 @@ std::string report_page(const PageParts& p) {
   std::string page;
   page += "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   page += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-  page += fmt::format("<meta name=\"generator\" content=\"blaberus {} ({})\">\n", escape(kEngineVersion), escape(kGitHash));
-  page += "<title>" + escape(title) + "</title>\n<style>" + std::string(kStyle) + "</style>\n</head>\n<body>\n<main>\n";
-  page += "<header><h1>" + escape(title) + "</h1></header>\n";
+  page += fmt::format("<meta name=\"generator\" content=\"blaberus {} ({})\">\n", xml_escape(kEngineVersion), xml_escape(kGitHash));
+  page += "<title>" + xml_escape(title) + "</title>\n<style>" + std::string(kStyle) + "</style>\n</head>\n<body>\n<main>\n";
+  page += "<header><h1>" + xml_escape(title) + "</h1></header>\n";
   page += "<section id=\"replay\" class=\"replay\">\n<h2>Replay</h2>\n";
   page += p.study ? "<div class=\"replay-grid\"></div>\n" : "<div class=\"replay-viewport\"></div>\n";
   // Shown until the script replaces it: what is wrong when the script is missing or fails to load.
   page += fmt::format("<p class=\"replay-missing\" id=\"replay-missing\">{}</p>\n",
-                      escape(p.script_present ? "The replay needs JavaScript and WebGL." : missing_script_hint()));
+                      xml_escape(p.script_present ? "The replay needs JavaScript and WebGL." : missing_script_hint()));
   page += "</section>\n<article class=\"report\">\n" + markdown_to_html(body) + "</article>\n</main>\n";
   page += "<script type=\"application/json\" id=\"blaberus-replay-data\">" + script_json(p.data) + "</script>\n";
-  page += "<script src=\"" + escape(p.script) + "\"></script>\n</body>\n</html>\n";
+  page += "<script src=\"" + xml_escape(p.script) + "\"></script>\n</body>\n</html>\n";
   return page;
 }
 

@@ -42,12 +42,6 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-bool records_joint_angles(const model::Model& m, const record::SignalTable& s) {
-  for (const auto& leg : m.legs)
-    for (const auto& j : leg.joints)
-      if (!s.find(record::joint_signal(leg.name + "." + j, "q"))) return false;
-  return !m.legs.empty();
-}
 
 // A plotted signal as {name, unit, t, v}: angles in degrees, at most kMaxPlotPoints samples.
 nlohmann::json plot_signal(const record::SignalTable& table, const record::SignalColumn& c) {
@@ -118,7 +112,7 @@ Replay replay_of(const fs::path& run, std::vector<std::string>& notes) {
   try {
     const auto robot = render::load_run_robot(run);
     const auto table = record::SignalTable::read(run);
-    if (!records_joint_angles(robot.model, table)) {
+    if (!gltf::missing_joint_angles(robot.model, table).empty()) {
       r.why = "This run does not record every joint angle (joint.<LEG>.<joint>.q), so it has no replay.";
       return r;
     }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "common/xml_escape.h"
 #include "plot/geometry.h"
 #include "plot/plplot_stream.h"
 #include "plot/render.h"
@@ -14,19 +15,8 @@
 namespace blaberus::plot {
 namespace {
 
-std::string xml_escape(std::string_view text) {
-  std::string out;
-  for (char c : detail::valid_utf8(text)) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+// SVG text: the figure's words as valid UTF-8, escaped.
+std::string svg_text(std::string_view text) { return xml_escape(detail::valid_utf8(text)); }
 
 // cairo writes SVG text as glyph outlines. <title> and <desc> keep the words searchable and
 // give screen readers a name for the figure.
@@ -44,7 +34,7 @@ void add_svg_metadata(const std::filesystem::path& file, const detail::Page& pag
     line += fmt::format("x: {}; y: {}", f.xlabel, f.ylabel);
     if (!labels.empty()) line += "; series: " + labels;
     if (i > 0) desc += '\n';  // one line per panel
-    desc += xml_escape(line);
+    desc += svg_text(line);
   }
   std::ifstream in(file, std::ios::binary);
   std::stringstream ss;
@@ -53,7 +43,7 @@ void add_svg_metadata(const std::filesystem::path& file, const detail::Page& pag
   const auto open = svg.find("<svg");
   const auto end = open == std::string::npos ? open : svg.find('>', open);
   if (end == std::string::npos) throw RunError("no <svg> element in " + file.string());
-  svg.insert(end + 1, "\n<title>" + xml_escape(title) + "</title>\n<desc>" + desc + "</desc>");
+  svg.insert(end + 1, "\n<title>" + svg_text(title) + "</title>\n<desc>" + desc + "</desc>");
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   out << svg;
   out.close();

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/xml_escape.h"
 #include "kinematics/segment_frames.h"
 
 namespace blaberus::urdf {
@@ -15,19 +16,6 @@ namespace {
 
 using kinematics::Segment;
 
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
 
 std::string origin(const Eigen::Affine3d& t) {
   const Eigen::Vector3d p = t.translation();
