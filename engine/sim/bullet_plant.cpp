@@ -30,6 +30,7 @@ BulletPlant::BulletPlant(const model::Model& model, const pneumatics::PneumaticM
   if (!o_.initial_gauge.empty() && pm_ && o_.initial_gauge.size() != static_cast<std::size_t>(pm_->line_count()))
     throw InputError("bullet plant: initial pressures are not one per pressure line");
   o_.world.fixed_base = o_.mode == BodyMode::Held;
+  o_.world.joint_damping = o_.joint_damping;
   world_ = std::make_unique<BulletWorld>(rd, o_.world, ground);
   q_.assign(n, 0.0);
   qdot_.assign(n, 0.0);
@@ -119,7 +120,7 @@ seam::Ticks BulletPlant::do_advance(seam::Ticks n) {
       air_used_ += ps_.supply_mass - drawn_before;
     }
     for (std::size_t j = 0; j < q_.size(); ++j)
-      tau_[j] = (torque_mode_[j] || !pm_ ? torque_cmd_[j] : tau_pneu_[j]) - o_.joint_damping * qdot_[j];
+      tau_[j] = torque_mode_[j] || !pm_ ? torque_cmd_[j] : tau_pneu_[j];  // the joint damping is the world's
     world_->step(dt, tau_, support);
     for (std::size_t j = 0; j < q_.size(); ++j) {
       q_[j] = world_->q(static_cast<int>(j));

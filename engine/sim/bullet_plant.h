@@ -36,7 +36,7 @@ struct BulletPlantOptions {
   BulletWorldOptions world;
   BodyMode mode = BodyMode::Free;
   double support_fraction = 0;     // Supported: share of m g the support carries
-  double joint_damping = 0.4;      // viscous joint friction [N m s/rad]
+  double joint_damping = 0.4;      // viscous joint friction [N m s/rad], applied by the world (BulletWorldOptions)
   pneumatics::PneumaticOptions pneumatic;
   std::vector<double> initial_q;                     // joint angles at reset [rad]
   Eigen::Isometry3d initial_body = Eigen::Isometry3d::Identity();
@@ -68,7 +68,7 @@ class BulletPlant : public seam::Plant {
   const pneumatics::PneumaticState* pneumatic_state() const { return pm_ ? &ps_ : nullptr; }
   const std::vector<seam::ContactEvent>& contact_events() const { return events_; }
   double air_used_kg() const { return air_used_; }
-  std::span<const double> joint_torques() const { return tau_; }  // last step's total [N m]
+  std::span<const double> joint_torques() const { return tau_; }  // last step's drive (muscles or commanded), without the joint damping [N m]
   std::span<const double> joint_angles() const { return q_; }   // true angles [rad], before any sensor model
   std::span<const double> joint_rates() const { return qdot_; }  // true rates [rad/s]
   const std::vector<char>& feet_touching() const;

@@ -11,6 +11,7 @@
 #include <algorithm>
 
 #include "common/errors.h"
+#include "sim/joint_damping_constraint.h"
 
 namespace blaberus::sim {
 namespace {
@@ -32,6 +33,17 @@ btTransform bt(const Eigen::Isometry3d& t) {
 // self-collision either, and it keeps the broadphase cheap).
 constexpr int kGroundGroup = 1, kRobotGroup = 2;
 
+// Joint damping: how often each joint's effective inertia I is looked at again, and above which
+// c dt / I its damping is solved inside the step. Added explicitly, the damping multiplies the
+// joint's own rate by (1 - c dt / I) per step: it decays without changing sign below 1, rings
+// between 1 and 2 and diverges past 2 (a 2 ms step diverged at 0.31 s, LF.ft at 64 rad/s). Each
+// solved joint is a constraint row; the four front and middle FT joints solved at 1 ms (from 0.3)
+// cost 10 % of the walking run's rate and moved no walking metric beyond its ensemble noise
+// (README, convergence study). At 1 ms every joint is below 1 (the front FT joints 0.8-0.9), so
+// none is solved; at 2 ms the front and middle FT joints are.
+constexpr int kDampingReviewSteps = 50;
+constexpr double kImplicitDampingAbove = 1.0;
+
 }  // namespace
 
 struct BulletWorld::Impl {
@@ -44,15 +56,22 @@ struct BulletWorld::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btCollisionObject>> ground;
-  std::vector<std::unique_ptr<btMultiBodyConstraint>> limits;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> limits;  // joint limits and joint damping
   std::unique_ptr<btMultiBody> owned_body;
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_v;
+  btAlignedObjectArray<btScalar> scratch_r;
+  btAlignedObjectArray<btVector3> scratch_dv;
+  std::vector<JointDampingConstraint*> damping;  // per joint, owned by `limits`
+  std::vector<char> damping_in_world;            // per joint: its row is in the world (the world
+                                                 // visits every constraint it holds, every step)
+  std::vector<double> unit_torque, response;      // review_joint_damping's scratch
+  int steps_since_review = kDampingReviewSteps - 1;
   std::vector<Vector3d> foot_local;  // per leg, in its tibia link's frame
   std::vector<int> collider_link;    // per collider: link index (-1 body)
 
   ~Impl() {
-    for (auto& l : limits) world.removeMultiBodyConstraint(l.get());
+    for (auto& l : limits) world.removeMultiBodyConstraint(l.get());  // one not in the world is skipped
     for (auto& c : colliders) world.removeCollisionObject(c.get());
     for (auto& g : ground) world.removeCollisionObject(g.get());
     if (body) world.removeMultiBody(body);
@@ -111,6 +130,14 @@ void BulletWorld::build_multibody() {
       c->setMaxAppliedImpulse(o_.max_applied_impulse);
       impl_->world.addMultiBodyConstraint(c.get());
       impl_->limits.push_back(std::move(c));
+    }
+  if (o_.joint_damping > 0)
+    for (int i = 0; i < n; ++i) {
+      auto c = std::make_unique<JointDampingConstraint>(mb, i, o_.joint_damping);
+      impl_->world.addMultiBodyConstraint(c.get());
+      impl_->damping.push_back(c.get());
+      impl_->limits.push_back(std::move(c));
+      impl_->damping_in_world.push_back(1);
     }
   for (const auto& f : rd_.feet) {
     const auto& t = rd_.links[static_cast<std::size_t>(f.link)];
@@ -182,6 +209,34 @@ void BulletWorld::add_colliders() {
   }
 }
 
+// The joint's inverse effective inertia A_i = (M^-1)_ii, the rate one unit of joint impulse gives
+// it with the rest of the tree free, from the articulated inertias of the last step.
+void BulletWorld::review_joint_damping(double dt) {
+  btMultiBody* mb = impl_->body;
+  const auto nd = static_cast<std::size_t>(6 + mb->getNumDofs());
+  impl_->unit_torque.assign(nd, 0.0);
+  impl_->response.assign(nd, 0.0);
+  for (int i = 0; i < link_count(); ++i) {
+    const std::size_t k = 6 + static_cast<std::size_t>(mb->getLink(i).m_dofOffset);
+    impl_->unit_torque[k] = 1;
+    mb->calcAccelerationDeltasMultiDof(impl_->unit_torque.data(), impl_->response.data(), impl_->scratch_r, impl_->scratch_dv);
+    impl_->unit_torque[k] = 0;
+    set_damping_row(i, o_.joint_damping * dt * impl_->response[k] > kImplicitDampingAbove);
+  }
+  impl_->steps_since_review = 0;
+}
+
+void BulletWorld::set_damping_row(int joint, bool implicit) {
+  const auto j = static_cast<std::size_t>(joint);
+  impl_->damping[j]->set_active(implicit);
+  if (implicit == (impl_->damping_in_world[j] != 0)) return;
+  if (implicit)
+    impl_->world.addMultiBodyConstraint(impl_->damping[j]);
+  else
+    impl_->world.removeMultiBodyConstraint(impl_->damping[j]);
+  impl_->damping_in_world[j] = implicit;
+}
+
 void BulletWorld::set_state(const Eigen::Isometry3d& body, std::span<const double> q, std::span<const double> qdot) {
   btMultiBody* mb = impl_->body;
   if (static_cast<int>(q.size()) != link_count()) throw RunError("BulletWorld::set_state: wrong number of joint angles");
@@ -194,6 +249,9 @@ void BulletWorld::set_state(const Eigen::Isometry3d& body, std::span<const doubl
     mb->setJointVel(i, qdot.empty() ? 0.0 : qdot[static_cast<std::size_t>(i)]);
   }
   mb->updateCollisionObjectWorldTransforms(impl_->scratch_q, impl_->scratch_v);
+  // A new pose: every joint's damping implicit (always stable) until the first step's review.
+  for (int i = 0; i < static_cast<int>(impl_->damping.size()); ++i) set_damping_row(i, true);
+  impl_->steps_since_review = kDampingReviewSteps - 1;
 }
 
 void BulletWorld::stop_motion() {
@@ -207,7 +265,11 @@ void BulletWorld::step(double dt, std::span<const double> joint_torque, const Ve
                        std::span<const Vector3d> foot_force) {
   btMultiBody* mb = impl_->body;
   mb->clearForcesAndTorques();
-  for (int i = 0; i < link_count(); ++i) mb->addJointTorque(i, joint_torque[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < link_count(); ++i) {
+    const auto ii = static_cast<std::size_t>(i);
+    const bool explicit_damping = !impl_->damping.empty() && !impl_->damping[ii]->active();
+    mb->addJointTorque(i, joint_torque[ii] - (explicit_damping ? o_.joint_damping * mb->getJointVel(i) : 0.0));
+  }
   mb->addBaseForce(bt(body_force));
   for (std::size_t f = 0; f < foot_force.size(); ++f) {
     if (foot_force[f].isZero()) continue;
@@ -218,6 +280,7 @@ void BulletWorld::step(double dt, std::span<const double> joint_torque, const Ve
   }
   impl_->world.stepSimulation(dt, 0, dt);
   read_contacts(dt);
+  if (!impl_->damping.empty() && ++impl_->steps_since_review >= kDampingReviewSteps) review_joint_damping(dt);
 }
 
 void BulletWorld::read_contacts(double dt) {

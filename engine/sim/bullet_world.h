@@ -35,6 +35,9 @@ struct BulletWorldOptions {
   double max_coordinate_velocity = 100;   // [rad/s]
   bool joint_limits = true;          // the active ROM set as hard limits
   int solver_iterations = 10;
+  // Viscous friction of every joint [N m s/rad]: an explicit torque, or solved inside the step where
+  // the joint's effective inertia is too small for that (sim/joint_damping_constraint.h).
+  double joint_damping = 0;
   double foot_radius = 0.0032;       // [m]
   double foot_friction = 0.6;
   bool feet_collide = true;          // false: the feet meet the ground through an external model
@@ -99,6 +102,8 @@ class BulletWorld {
   void build_multibody();
   void add_colliders();
   void read_contacts(double dt);
+  void review_joint_damping(double dt);
+  void set_damping_row(int joint, bool implicit);
 
   RobotDynamics rd_;
   BulletWorldOptions o_;

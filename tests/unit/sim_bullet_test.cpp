@@ -157,6 +157,51 @@ TEST(BulletWorld, JointIsHeldAtItsLimit) {
   EXPECT_LT(highest, 0.2 + 0.02);
 }
 
+// Joint damping on a lone joint, against the two exact recurrences: explicit, qdot(t + dt) =
+// qdot(t) (1 - c dt / I), where c dt / I <= 1 (after the first step, which is always solved
+// implicitly: the world has not yet seen the joint's inertia); solved in the step (backward
+// Euler), qdot(t + dt) = qdot(t) / (1 + c dt / I), above. Explicit at 1.5 the rate would change
+// sign every step, at 10 grow ninefold.
+TEST(BulletWorld, JointDampingIsExplicitWhereThatIsStableAndBackwardEulerBeyond) {
+  RobotDynamics rd = two_link({0.5, 0.001, 0.1, 0.0, 0.2, 0, 0, 9.80665});
+  rd.links.resize(1);
+  rd.feet = {{0, Vector3d(0, 0, -0.2)}};
+  const double m = 0.5, c = 0.1, I = m * 0.2 * 0.2 / 12 + m * c * c;  // about the pivot
+  auto o = frictionless();
+  o.gravity = 0;
+  for (const double ratio : {0.1, 0.5, 0.9, 1.5, 10.0}) {
+    const double dt = 2e-3, damping = ratio * I / dt;
+    o.joint_damping = damping;
+    BulletWorld w(rd, o, {});
+    w.set_state(Eigen::Isometry3d::Identity(), std::vector<double>{0.0}, std::vector<double>{1.0});
+    double expected = 1.0;
+    for (int k = 0; k < 50; ++k) {
+      w.step(dt, std::vector<double>{0.0}, Vector3d::Zero());
+      expected *= k == 0 || ratio > 1 ? 1 / (1 + ratio) : 1 - ratio;
+      ASSERT_NEAR(w.qdot(0), expected, 1e-9 + 1e-6 * std::abs(expected)) << "c dt / I = " << ratio << ", step " << k;
+    }
+  }
+}
+
+// On the distal link of a two-link leg the joint's effective inertia depends on the pose and the
+// other joint; a damping 20 times the explicit limit at a 2 ms step still only takes energy out.
+TEST(BulletWorld, StiffJointDampingOnALegOnlyTakesEnergyOut) {
+  DoublePendulum p{0.4, 0.05, 0.075, 0.1, 0.15, 0.4 * 0.15 * 0.15 / 12, 0.05 * 0.2 * 0.2 / 12, 9.80665};
+  auto o = frictionless();
+  const double distal_inertia = p.I2 + p.m2 * p.c2 * p.c2, dt = 2e-3;
+  o.joint_damping = 40 * distal_inertia / dt;
+  BulletWorld w(two_link(p), o, {});
+  w.set_state(Eigen::Isometry3d::Identity(), std::vector<double>{0.6, -0.4}, std::vector<double>{0.0, 5.0});
+  double energy = p.energy(w.q(0), w.q(1), w.qdot(0), w.qdot(1));
+  for (int k = 0; k < 500; ++k) {
+    w.step(dt, std::vector<double>{0.0, 0.0}, Vector3d::Zero());
+    const double e = p.energy(w.q(0), w.q(1), w.qdot(0), w.qdot(1));
+    ASSERT_LE(e, energy + 1e-6) << "step " << k;
+    ASSERT_LT(std::abs(w.qdot(1)), 5.0) << "step " << k;
+    energy = e;
+  }
+}
+
 TEST(BulletWorld, RobotMatchesForwardKinematicsOnEveryLeg) {
   const auto m = test::robot5();
   const auto rd = robot_dynamics(m);
