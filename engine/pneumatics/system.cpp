@@ -214,13 +214,27 @@ void advance(const PneumaticModel& pm, const PneumaticOptions& opt, PneumaticSta
   auto& ti = s.scratch_tau;
   qi.resize(q.size());
   ti.resize(tau.size());
-  std::fill(tau.begin(), tau.end(), 0.0);
+  // The step's torque is the trapezoid mean over its substeps, from the state at its start (the
+  // geometry recorded at the end of the last step) to its end. The mean of the substeps' end
+  // values alone leads by half a substep, and with one substep per step the whole step: the
+  // walking metrics then moved 3 % between 1 ms and 0.25 ms.
+  bool same_start = s.end_tau.size() == tau.size() && s.end_pressure.size() == s.lines.size();
+  for (std::size_t i = 0; same_start && i < s.lines.size(); ++i) same_start = s.end_pressure[i] == s.lines[i].pressure;
+  if (same_start)
+    std::copy(s.end_tau.begin(), s.end_tau.end(), ti.begin());
+  else
+    torques_from_state(pm, s, ti.data(), ti.size());
+  for (std::size_t j = 0; j < tau.size(); ++j) tau[j] = 0.5 * ti[j] / n;
   for (int i = 1; i <= n; ++i) {
     for (std::size_t j = 0; j < qi.size(); ++j) qi[j] = q[j] + qdot[j] * h * i;
     step(pm, opt, s, qi, h);
     torques_from_state(pm, s, ti.data(), ti.size());
-    for (std::size_t j = 0; j < tau.size(); ++j) tau[j] += ti[j] / n;
+    const double w = i == n ? 0.5 / n : 1.0 / n;
+    for (std::size_t j = 0; j < tau.size(); ++j) tau[j] += w * ti[j];
   }
+  s.end_tau.assign(ti.begin(), ti.end());
+  s.end_pressure.resize(s.lines.size());
+  for (std::size_t i = 0; i < s.lines.size(); ++i) s.end_pressure[i] = s.lines[i].pressure;
 }
 
 }  // namespace blaberus::pneumatics
