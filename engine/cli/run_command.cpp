@@ -1,5 +1,6 @@
 // blaberus run: load a scenario, compile its model, run its task into a run folder.
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <fmt/format.h>
 #include <iostream>
@@ -39,7 +40,22 @@ void write_report_html(const record::RunFolder& run, const dsl::Scenario& s, con
 
 }  // namespace
 
+// The manifest's `timing`: wall seconds of loading (scenario, model), the task's setup and
+// stepping where it says, the rest of the task (analysis, figures, report.md), report.html.
+void write_timing(record::RunFolder& run, double load_s, double task_s, const tasks::TaskTiming& t, double html_s) {
+  nlohmann::ordered_json j{{"load_s", load_s}};
+  double rest = task_s;
+  if (t.setup_s) j["setup_s"] = *t.setup_s, rest -= *t.setup_s;
+  if (t.stepping_s) j["stepping_s"] = *t.stepping_s, rest -= *t.stepping_s;
+  j["analysis_s"] = std::max(0.0, rest);
+  j["report_html_s"] = html_s;
+  run.set_field("timing", j);
+}
+
 std::filesystem::path run_scenario(const RunArgs& a) {
+  using Clock = std::chrono::steady_clock;
+  const auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  const auto t0 = Clock::now();
   std::vector<dsl::Override> overrides;
   for (const auto& s : a.sets) overrides.push_back(dsl::parse_override(s));
   if (a.dry_run) overrides.push_back(dsl::parse_override("hardware.dry_run=true"));
@@ -60,14 +76,19 @@ std::filesystem::path run_scenario(const RunArgs& a) {
   std::signal(SIGTERM, on_stop_signal);
   Progress progress(a.quiet ? Progress::Mode::Off : Progress::Mode::Auto, std::chrono::duration<double>(a.progress_every));
   tasks::TaskContext ctx{loaded, model, run, progress, g_stop};
+  const double load_s = since(t0);
   try {
+    const auto task0 = Clock::now();
     const bool finished = tasks::run_task(ctx);
+    const double task_s = since(task0);
     if (!finished || g_stop) {
       run.interrupt();
       write_report_html(run, loaded.scenario, a);
       throw RunError("interrupted; partial results are in " + run.dir().string());
     }
+    const auto html0 = Clock::now();
     write_report_html(run, loaded.scenario, a);
+    write_timing(run, load_s, task_s, ctx.timing, since(html0));
     run.complete();
   } catch (const RunError& e) {
     if (run.status() == record::RunStatus::Running) {

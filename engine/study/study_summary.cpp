@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -30,6 +31,53 @@ nlohmann::json read_metrics(const fs::path& dir) {
   } catch (const std::exception&) {
     return nlohmann::json::object();
   }
+}
+
+// "## Cost per variant": the medians of the complete variants' manifest `timing` (wall seconds),
+// what a study's variant costs in setup (scenario, model, IK networks, meshes, precharge) against
+// its stepping and its analysis and figures.
+std::string cost_section(const StudyLayout& layout, const std::vector<SummaryRow>& rows) {
+  static const std::array<std::pair<const char*, const char*>, 5> kPhases{{{"load_s", "load (scenario, model)"},
+                                                                           {"setup_s", "setup (gait plan, IK, plant, precharge)"},
+                                                                           {"stepping_s", "stepping"},
+                                                                           {"analysis_s", "analysis, figures, report"},
+                                                                           {"report_html_s", "report.html"}}};
+  std::vector<std::vector<double>> seconds(kPhases.size());
+  std::vector<double> totals;
+  for (const auto& r : rows) {
+    if (r.outcome.status != "complete") continue;
+    std::ifstream in(layout.variant_dir(*r.v) / "manifest.json");
+    nlohmann::json m;
+    try {
+      m = nlohmann::json::parse(in);
+    } catch (const std::exception&) {
+      continue;
+    }
+    if (!m.contains("timing") || !m["timing"].is_object()) continue;
+    double total = 0;
+    for (std::size_t p = 0; p < kPhases.size(); ++p)
+      if (const auto& t = m["timing"]; t.contains(kPhases[p].first) && t[kPhases[p].first].is_number()) {
+        seconds[p].push_back(t[kPhases[p].first].get<double>());
+        total += seconds[p].back();
+      }
+    totals.push_back(total);
+  }
+  if (totals.empty()) return "";
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  };
+  const double total = median(totals);
+  std::string md = fmt::format("\n## Cost per variant\n\nWall seconds, median of {} complete variant(s) (each variant's manifest `timing`):\n\n"
+                               "| phase | seconds | share |\n|:--|--:|--:|\n", totals.size());
+  for (std::size_t p = 0; p < kPhases.size(); ++p)
+    if (!seconds[p].empty()) {
+      const double t = median(seconds[p]);
+      md += fmt::format("| {} | {:.2f} | {:.0f} % |\n", kPhases[p].second, t, total > 0 ? 100 * t / total : 0.0);
+    }
+  md += fmt::format("| total | {:.2f} | |\n", total);
+  return md;
 }
 
 std::string csv_cell(const std::string& s) {
@@ -160,6 +208,7 @@ SummaryCounts write_summary(const StudyPlan& plan, const StudyLayout& layout, co
     md += "\n";
     for (const auto& n : notes) md += n + "\n";
   }
+  md += cost_section(layout, rows);
   write_file_atomic(layout.dir / "summary.csv", csv);
   write_figures(plan, layout, rows, units);
   write_contact_sheet(plan, layout, rows);

@@ -2,6 +2,7 @@
 // A scenario task (workspace sweep, later IK validation, walking, ...) runs inside a run
 // folder with the compiled model; it writes its data, metrics, figures and report there.
 #include <atomic>
+#include <optional>
 
 #include "common/progress.h"
 #include "dsl/scenario.h"
@@ -11,12 +12,20 @@
 
 namespace blaberus::tasks {
 
+// Where a run's wall time went, for the manifest's `timing` (a study's cost per variant: its
+// setup against its stepping). A task that steps a plant says how long its setup and its stepping
+// took; the rest of the task is analysis, figures and report.
+struct TaskTiming {
+  std::optional<double> setup_s, stepping_s;
+};
+
 struct TaskContext {
   const dsl::LoadedScenario& loaded;
   const model::Model& model;
   record::RunFolder& run;
   Progress& progress;
   const std::atomic<bool>& stop;  // set by SIGINT; a task checks it and returns early
+  TaskTiming timing = {};
 };
 
 // The ROM set a scenario's task asks for ("" = the robot's default) and the key path that

@@ -9,6 +9,8 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
+
 #include "analysis/standing_balance.h"
 #include "analysis/clearance.h"
 #include "analysis/walking_metrics.h"
@@ -91,6 +93,8 @@ bool run_walking(TaskContext& ctx) {
   const auto& loaded = ctx.loaded;
   const auto& s = loaded.scenario;
   const auto& model = ctx.model;
+  const auto wall0 = std::chrono::steady_clock::now();
+  const auto seconds_since = [](std::chrono::steady_clock::time_point t) { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count(); };
   const auto plan = assemble::plan_gait(loaded, model);
   // A puppet file's targets were checked on their own; the gait's paths move no joint then.
   if (s.walking.puppet.file.empty())
@@ -100,12 +104,15 @@ bool run_walking(TaskContext& ctx) {
   const int decimation = static_cast<int>(std::llround(s.gait.control_rate.si / s.gait.log_rate.si));
   assemble::ControllerRun run(loaded, model, plan, registry, {decimation, walking_analysed_signals(), ctx.run.dir(), s.output.signals});
   const double cpu0 = cpu_seconds();
+  ctx.timing.setup_s = seconds_since(wall0);
+  const auto stepping0 = std::chrono::steady_clock::now();
   const seam::RunResult result = run.run({.duration = s.walking.duration.si,
                                           .duration_key = "walking.duration",
                                           .stop = &ctx.stop,
                                           .progress = &ctx.progress,
                                           .progress_label = "walking",
                                           .folder = &ctx.run});
+  ctx.timing.stepping_s = seconds_since(stepping0);
   auto& rig = run.rig();
 
   analysis::WalkingTrace tr = analysis::walking_trace_from_signals(run.memory(), rig.plant().layout(), rig.feet_meet_ground());
