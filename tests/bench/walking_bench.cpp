@@ -24,16 +24,19 @@ namespace {
 
 using namespace blaberus;
 
-const dsl::LoadedScenario& load(const char* file) {
+const dsl::LoadedScenario& load(const char* file, const std::vector<std::string>& sets = {}) {
   static std::map<std::string, dsl::LoadedScenario> cache;
-  auto it = cache.find(file);
-  if (it == cache.end()) it = cache.emplace(file, dsl::load_scenario(std::filesystem::path(BLABERUS_SOURCE_DIR) / "scenarios" / file)).first;
+  std::string key = file;
+  std::vector<dsl::Override> overrides;
+  for (const auto& s : sets) key += " " + s, overrides.push_back(dsl::parse_override(s));
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, dsl::load_scenario(std::filesystem::path(BLABERUS_SOURCE_DIR) / "scenarios" / file, overrides)).first;
   return it->second;
 }
 const dsl::LoadedScenario& scenario() { return load("ground_walking_tripod.yaml"); }
 
-void walk(benchmark::State& state, const char* file) {
-  const auto& loaded = load(file);
+void walk(benchmark::State& state, const char* file, const std::vector<std::string>& sets = {}) {
+  const auto& loaded = load(file, sets);
   const auto model = tasks::compile_and_validate(loaded);
   const auto plan = assemble::plan_gait(loaded, model);
   const auto dir = std::filesystem::temp_directory_path() / "blaberus-walking-bench";
@@ -55,8 +58,13 @@ void walk(benchmark::State& state, const char* file) {
 }
 void BM_WalkingFullChainBullet(benchmark::State& state) { walk(state, "ground_walking_tripod.yaml"); }
 void BM_WalkingFullChainBulletSeedPreset(benchmark::State& state) { walk(state, "seed_ground_walking_tripod.yaml"); }
+// The larger step the convergence study passes (README): 2 ms, control at 500 Hz.
+void BM_WalkingFullChainBullet2ms(benchmark::State& state) {
+  walk(state, "ground_walking_tripod.yaml", {"dynamics.physics_step=2ms", "gait.control_rate=500Hz"});
+}
 BENCHMARK(BM_WalkingFullChainBullet)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_WalkingFullChainBulletSeedPreset)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_WalkingFullChainBullet2ms)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // Joints at mid range put the front feet several centimetres above the others: this robot drops
 // onto its middle and rear feet and rocks there, pitching 3-11 degrees (kept as the figure the
