@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A 6-variant study over two keys (a list and a range): 6 runs, each with its own manifest, a
-# 6-row summary with the chosen metrics and units, a figure per metric, exit 0; a variant run
+# 6-row summary with the chosen metrics and units, a figure per metric, each variant's timing and
+# the summary's cost per variant (their medians), exit 0; a variant run
 # alone with the same settings gives the same metrics; bad study input is refused before
 # anything runs (exit 2, file:line:col).
 source "$(dirname "$0")/lib/preamble.bash" "$@"
@@ -22,9 +23,23 @@ foot = [float(r["RF mean foot position error [in]"]) for r in rows]
 assert len(set(foot)) == 6, foot  # the gains change the tracking
 ids = {r["id"] for r in rows}
 assert len(ids) == 6
+medians = {}
 for r in rows:
     vm = json.load(open(f"{d}/variants/{r['id']}/manifest.json"))
     assert vm["status"] == "complete", vm
+    # Where the wall time went: every phase there, stepping the bulk of a walking run's task.
+    t = vm["timing"]
+    assert list(t) == ["load_s", "setup_s", "stepping_s", "analysis_s", "report_html_s"], t
+    assert all(v >= 0 for v in t.values()) and t["stepping_s"] > 0 and t["setup_s"] > 0, t
+    for k, v in t.items():
+        medians.setdefault(k, []).append(v)
+# The summary's cost per variant: the medians of those six.
+import statistics
+text = open(f"{d}/summary.md").read()
+assert "## Cost per variant" in text and "median of 6 complete variant(s)" in text, text
+cost = {l.split("|")[1].strip(): float(l.split("|")[2]) for l in text.split("## Cost per variant")[1].splitlines() if l.startswith("| ") and l.split("|")[2].strip()[:1].isdigit()}
+assert abs(cost["stepping"] - statistics.median(medians["stepping_s"])) < 0.006, (cost, medians)
+assert abs(cost["setup (gait plan, IK, plant, precharge)"] - statistics.median(medians["setup_s"])) < 0.006, cost
 for f in ("RF_mean_foot_position_error.png", "RF_cf_mean__error_.png"):
     assert os.path.getsize(f"{d}/figures/{f}") > 1000, f
 assert "| 5 |" in open(f"{d}/summary.md").read()
