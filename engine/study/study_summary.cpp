@@ -36,7 +36,7 @@ nlohmann::json read_metrics(const fs::path& dir) {
 // "## Cost per variant": the medians of the complete variants' manifest `timing` (wall seconds),
 // what a study's variant costs in setup (scenario, model, IK networks, meshes, precharge) against
 // its stepping and its analysis and figures.
-std::string cost_section(const StudyLayout& layout, const std::vector<SummaryRow>& rows) {
+std::string cost_section(const std::vector<SummaryRow>& rows) {
   static const std::array<std::pair<const char*, const char*>, 5> kPhases{{{"load_s", "load (scenario, model)"},
                                                                            {"setup_s", "setup (gait plan, IK, plant, precharge)"},
                                                                            {"stepping_s", "stepping"},
@@ -45,20 +45,12 @@ std::string cost_section(const StudyLayout& layout, const std::vector<SummaryRow
   std::vector<std::vector<double>> seconds(kPhases.size());
   std::vector<double> totals;
   for (const auto& r : rows) {
-    if (r.outcome.status != "complete") continue;
-    std::ifstream in(layout.variant_dir(*r.v) / "manifest.json");
-    nlohmann::json m;
-    try {
-      m = nlohmann::json::parse(in);
-    } catch (const std::exception&) {
-      continue;
-    }
-    if (!m.contains("timing") || !m["timing"].is_object()) continue;
+    if (r.outcome.status != "complete" || r.outcome.timing.empty()) continue;
     double total = 0;
     for (std::size_t p = 0; p < kPhases.size(); ++p)
-      if (const auto& t = m["timing"]; t.contains(kPhases[p].first) && t[kPhases[p].first].is_number()) {
-        seconds[p].push_back(t[kPhases[p].first].get<double>());
-        total += seconds[p].back();
+      if (const auto it = r.outcome.timing.find(kPhases[p].first); it != r.outcome.timing.end()) {
+        seconds[p].push_back(it->second);
+        total += it->second;
       }
     totals.push_back(total);
   }
@@ -208,7 +200,7 @@ SummaryCounts write_summary(const StudyPlan& plan, const StudyLayout& layout, co
     md += "\n";
     for (const auto& n : notes) md += n + "\n";
   }
-  md += cost_section(layout, rows);
+  md += cost_section(rows);
   write_file_atomic(layout.dir / "summary.csv", csv);
   write_figures(plan, layout, rows, units);
   write_contact_sheet(plan, layout, rows);

@@ -77,6 +77,9 @@ VariantOutcome read_outcome(const StudyLayout& layout, const Variant& v) {
       const auto m = nlohmann::json::parse(in);
       o.status = m.value("status", "missing");
       if (m.contains("error") && m["error"].is_string()) o.message = m["error"].get<std::string>();
+      if (m.contains("timing") && m["timing"].is_object())
+        for (const auto& [phase, seconds] : m["timing"].items())
+          if (seconds.is_number()) o.timing[phase] = seconds.get<double>();
     } catch (const std::exception& e) {
       o.status = "failed";
       o.message = std::string("unreadable manifest: ") + e.what();

@@ -4,6 +4,7 @@
 #include <sys/types.h>
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@ struct VariantOutcome {
   std::string status = "missing";  // complete | failed | interrupted | running | missing
   int exit_code = -1;              // -1: never finished (not run, or the study was killed)
   std::string message;             // the manifest's error, or the log's last line
+  std::map<std::string, double> timing;  // the manifest's `timing` (wall seconds per phase), if any
 };
 VariantOutcome read_outcome(const StudyLayout& layout, const Variant& v);
 
