@@ -62,9 +62,8 @@ struct BulletWorld::Impl {
   btAlignedObjectArray<btVector3> scratch_v;
   btAlignedObjectArray<btScalar> scratch_r;
   btAlignedObjectArray<btVector3> scratch_dv;
-  std::vector<JointDampingConstraint*> damping;  // per joint, owned by `limits`
-  std::vector<char> damping_in_world;            // per joint: its row is in the world (the world
-                                                 // visits every constraint it holds, every step)
+  std::vector<JointDampingConstraint*> damping;  // per joint, owned by `limits`; in the world while
+                                                 // active (it visits every constraint it holds, every step)
   std::vector<double> unit_torque, response;      // review_joint_damping's scratch
   int steps_since_review = kDampingReviewSteps - 1;
   std::vector<Vector3d> foot_local;  // per leg, in its tibia link's frame
@@ -137,7 +136,6 @@ void BulletWorld::build_multibody() {
       impl_->world.addMultiBodyConstraint(c.get());
       impl_->damping.push_back(c.get());
       impl_->limits.push_back(std::move(c));
-      impl_->damping_in_world.push_back(1);
     }
   for (const auto& f : rd_.feet) {
     const auto& t = rd_.links[static_cast<std::size_t>(f.link)];
@@ -227,14 +225,13 @@ void BulletWorld::review_joint_damping(double dt) {
 }
 
 void BulletWorld::set_damping_row(int joint, bool implicit) {
-  const auto j = static_cast<std::size_t>(joint);
-  impl_->damping[j]->set_active(implicit);
-  if (implicit == (impl_->damping_in_world[j] != 0)) return;
+  JointDampingConstraint* d = impl_->damping[static_cast<std::size_t>(joint)];
+  if (implicit == d->active()) return;
+  d->set_active(implicit);
   if (implicit)
-    impl_->world.addMultiBodyConstraint(impl_->damping[j]);
+    impl_->world.addMultiBodyConstraint(d);
   else
-    impl_->world.removeMultiBodyConstraint(impl_->damping[j]);
-  impl_->damping_in_world[j] = implicit;
+    impl_->world.removeMultiBodyConstraint(d);
 }
 
 void BulletWorld::set_state(const Eigen::Isometry3d& body, std::span<const double> q, std::span<const double> qdot) {

@@ -25,7 +25,7 @@ int JointDampingConstraint::getIslandIdA() const {
 void JointDampingConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                                                   const btContactSolverInfo& info) {
   if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
-  if (!active_ || damping_ <= 0 || m_numDofsFinalized != m_jacSizeBoth) return;
+  if (damping_ <= 0 || m_numDofsFinalized != m_jacSizeBoth) return;
   btMultiBodySolverConstraint& row = rows.expandNonInitializing();
   row.m_solverBodyIdA = data.m_fixedBodyId;
   row.m_solverBodyIdB = data.m_fixedBodyId;

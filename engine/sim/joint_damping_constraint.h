@@ -16,7 +16,7 @@ class JointDampingConstraint : public btMultiBodyConstraint {
   // damping [N m s/rad] on the one-dof revolute joint of `link`.
   JointDampingConstraint(btMultiBody* body, int link, double damping);
 
-  // Inactive, it makes no row (the world then adds the damping as an explicit torque).
+  // Whether the world holds it (inactive: out of the world, and the damping an explicit torque).
   void set_active(bool on) { active_ = on; }
   bool active() const { return active_; }
 
