@@ -20,6 +20,18 @@ export async function loadGlb(base64) {
   return new Promise((resolve, reject) => loader.parse(base64ToArrayBuffer(base64), '', resolve, reject));
 }
 
+// RGBA pixels of a w x h image: every pixel's grey level and the fraction `drawn(r, g, b)` holds for.
+function pixelStats(px, w, h, drawn) {
+  const grey = new Array(w * h);
+  let n = 0;
+  for (let i = 0; i < w * h; ++i) {
+    const [r, g, b] = [px[4 * i], px[4 * i + 1], px[4 * i + 2]];
+    grey[i] = Math.round((r + g + b) / 3);
+    if (drawn(r, g, b)) n += 1;
+  }
+  return { width: w, height: h, covered: n / (w * h), grey };
+}
+
 export class RobotView {
   constructor(container, gltf) {
     this.container = container;
@@ -115,16 +127,9 @@ export class RobotView {
     c.height = h;
     const g = c.getContext('2d', { willReadFrequently: true });
     g.drawImage(this.renderer.domElement, 0, 0, w, h);
-    const px = g.getImageData(0, 0, w, h).data;
     const bg = [(BACKGROUND >> 16) & 255, (BACKGROUND >> 8) & 255, BACKGROUND & 255];
-    const grey = new Array(w * h);
-    let drawn = 0;
-    for (let i = 0; i < w * h; ++i) {
-      const [r, gr, b] = [px[4 * i], px[4 * i + 1], px[4 * i + 2]];
-      grey[i] = Math.round((r + gr + b) / 3);
-      if (Math.abs(r - bg[0]) + Math.abs(gr - bg[1]) + Math.abs(b - bg[2]) > 24) drawn += 1;
-    }
-    return { width: w, height: h, covered: drawn / (w * h), grey };
+    return pixelStats(g.getImageData(0, 0, w, h).data, w, h,
+                      (r, gr, b) => Math.abs(r - bg[0]) + Math.abs(gr - bg[1]) + Math.abs(b - bg[2]) > 24);
   }
 
   // The robot alone (ground, grid and foot paths hidden, on black) from the current camera, at
@@ -145,13 +150,6 @@ export class RobotView {
     this.extras.forEach((o, i) => { o.visible = shown[i]; });
     target.dispose();
     this.render();
-    const grey = new Array(w * h);
-    let covered = 0;
-    for (let i = 0; i < w * h; ++i) {
-      const g = Math.round((px[4 * i] + px[4 * i + 1] + px[4 * i + 2]) / 3);
-      grey[i] = g;
-      if (g > 8) covered += 1;
-    }
-    return { width: w, height: h, covered: covered / (w * h), grey };
+    return pixelStats(px, w, h, (r, g, b) => Math.round((r + g + b) / 3) > 8);
   }
 }
