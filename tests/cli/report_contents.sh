@@ -45,11 +45,11 @@ grep -q '"RF.gamma mean |error|"' "$tmp/air/metrics.json" || fail "metrics.json 
   --out "$tmp/ground" --quiet 2>/dev/null
 r="$tmp/ground/report.md"
 grep -Eq '^\| forward velocity \| .* \| in/s \| 7.32 \(ch. 7.3, tripod on the ground\) \|' "$r" || fail "no tripod seed speed: $(cat "$r")"
-lacks "$r" "6.47"
+lacks "$r" "6.47 ("
 # Supported walking is not the seed's ground walking: no seed numbers beside it.
 "$exe" run scenarios/supported_walking.yaml --set walking.duration=0.6s --set walking.settle=0.3s --set 'render.at=[]' \
   --out "$tmp/supported" --quiet 2>/dev/null
-lacks "$tmp/supported/report.md" "7.32"
+lacks "$tmp/supported/report.md" "7.32 (ch. 7.3"  # the seed's entry: a wall-clock figure (real-time factor) may read 7.32
 lacks "$tmp/supported/report.md" "fig. 65"
 
 # Stance slices: the left rear leg's mirror slice has the right rear leg's stance length.
