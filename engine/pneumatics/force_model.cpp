@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 namespace blaberus::pneumatics {
 
@@ -140,19 +141,26 @@ double area_extremum(const MuscleType& m, ForceModelKind kind) {
   return r > 0.0 ? std::log(r) / s.c : std::numeric_limits<double>::infinity();
 }
 
+// Where the area changes sign inside [x0, x1], on a piece where it is smooth and monotonic and
+// its signs at the ends differ: bisection to adjacent doubles.
+double area_root(const MuscleType& m, ForceModelKind kind, double x0, double x1) {
+  const bool positive_at_x0 = force_terms(m, kind, x0).area > 0.0;
+  double lo = x0, hi = x1;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    ((force_terms(m, kind, mid).area > 0.0) == positive_at_x0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 // Integral of max(0, area) over [x0, x1] (x0 <= x1) where the area is smooth and monotonic:
 // closed form, the sign change found by bisection.
 double positive_area_monotonic(const MuscleType& m, ForceModelKind kind, double x0, double x1) {
   const double a0 = force_terms(m, kind, x0).area, a1 = force_terms(m, kind, x1).area;
   if (a0 <= 0.0 && a1 <= 0.0) return 0.0;
   if (a0 > 0.0 && a1 > 0.0) return primitive(m, kind, true, x1) - primitive(m, kind, true, x0);
-  double lo = x0, hi = x1;  // the area's sign differs at lo and hi
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if (mid <= lo || mid >= hi) break;
-    ((force_terms(m, kind, mid).area > 0.0) == (a0 > 0.0) ? lo : hi) = mid;
-  }
-  const double root = 0.5 * (lo + hi);
+  const double root = area_root(m, kind, x0, x1);
   return a0 > 0.0 ? primitive(m, kind, true, root) - primitive(m, kind, true, x0)
                   : primitive(m, kind, true, x1) - primitive(m, kind, true, root);
 }
@@ -185,10 +193,51 @@ double signed_term_integral(const MuscleType& m, ForceModelKind kind, bool area,
 
 }  // namespace
 
-double muscle_volume(const MuscleType& m, ForceModelKind kind, double l0, double h) {
+VolumeCurve volume_curve(const MuscleType& m, ForceModelKind kind) {
+  VolumeCurve c;
+  c.kind = kind;
+  c.tube_area = std::numbers::pi * m.r0 * m.r0;
+  const double lo = law_floor(m, kind), hi = m.max_contraction;
+  c.below_rate = std::max(0.0, force_terms(m, kind, lo).area);
+  c.knots = {lo};
+  if (lo < hi) {
+    // The area is monotonic on either side of its extremum, so each side changes sign at most once.
+    std::vector<double> ends = {lo};
+    if (const double e = area_extremum(m, kind); e > lo && e < hi) ends.push_back(e);
+    ends.push_back(hi);
+    for (std::size_t i = 0; i + 1 < ends.size(); ++i) {
+      if ((force_terms(m, kind, ends[i]).area > 0.0) != (force_terms(m, kind, ends[i + 1]).area > 0.0))
+        c.knots.push_back(area_root(m, kind, ends[i], ends[i + 1]));
+      c.knots.push_back(ends[i + 1]);
+    }
+  }
+  for (std::size_t k = 0; k < c.knots.size(); ++k) {
+    const double x = c.knots[k];
+    c.integral_at.push_back(signed_term_integral(m, kind, true, x));
+    c.primitive_at.push_back(primitive(m, kind, true, x));
+    const double next = k + 1 < c.knots.size() ? c.knots[k + 1] : x;
+    c.positive.push_back(force_terms(m, kind, 0.5 * (x + next)).area > 0.0 ? 1 : 0);
+  }
+  return c;
+}
+
+double muscle_volume(const MuscleType& m, const VolumeCurve& c, double l0, double h) {
   // V_ref: the unstretched tube, pi r0^2 l0, at h = 0 (where eq. 39's cylinder has it too).
-  const double tube = std::numbers::pi * m.r0 * m.r0 * l0;
-  return std::max(0.01 * tube, tube + l0 * signed_term_integral(m, kind, true, h));
+  const double tube = c.tube_area * l0;
+  double integral;
+  if (h <= c.knots.front()) {
+    integral = c.integral_at.front() - c.below_rate * (c.knots.front() - h);
+  } else if (h >= c.knots.back()) {
+    integral = c.integral_at.back();
+  } else {
+    const std::size_t k = static_cast<std::size_t>(std::upper_bound(c.knots.begin(), c.knots.end(), h) - c.knots.begin()) - 1;
+    integral = c.integral_at[k] + (c.positive[k] ? primitive(m, c.kind, true, h) - c.primitive_at[k] : 0.0);
+  }
+  return std::max(0.01 * tube, tube + l0 * integral);
+}
+
+double muscle_volume(const MuscleType& m, ForceModelKind kind, double l0, double h) {
+  return muscle_volume(m, volume_curve(m, kind), l0, h);
 }
 
 double elastic_energy(const MuscleType& m, ForceModelKind kind, double l0, double h) {

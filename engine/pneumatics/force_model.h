@@ -17,6 +17,7 @@
 // buckling resistance when it is pushed shorter than its free length (section 8.5.3).
 #include <array>
 #include <string>
+#include <vector>
 
 #include "dsl/pneumatics_config.h"
 
@@ -76,6 +77,22 @@ ForceTerms force_terms(const MuscleType& m, ForceModelKind kind, double h);
 // never falls as h grows. Far past the end stop it is floored at 1 % of the tube volume.
 // With a, b defaulted from alpha0 the Tondu-Lopez volume is eq. 39's cylinder.
 double muscle_volume(const MuscleType& m, ForceModelKind kind, double l0, double h);
+
+// The same volume with the law's breakpoints found once per muscle type: where the area term
+// changes sign (found by bisection, 50 and more evaluations of the law) and the integral up to
+// each breakpoint. muscle_volume(m, volume_curve(m, kind), l0, h) is the function above; the
+// chamber step keeps one curve per type (PneumaticModel::volume_curves) and pays one primitive.
+struct VolumeCurve {
+  ForceModelKind kind = ForceModelKind::TonduLopez;
+  double tube_area = 0;   // pi r0^2
+  double below_rate = 0;  // the integrand below the law's floor, knots.front()
+  std::vector<double> knots;         // law floor, sign changes, extremum, max_contraction (ascending)
+  std::vector<double> integral_at;   // integral of A+ from 0 to each knot (signed)
+  std::vector<double> primitive_at;  // the area's antiderivative at each knot
+  std::vector<char> positive;        // the area > 0 from this knot to the next
+};
+VolumeCurve volume_curve(const MuscleType& m, ForceModelKind kind);
+double muscle_volume(const MuscleType& m, const VolumeCurve& curve, double l0, double h);
 // Energy stored in the law's pressure-independent term [J], zero at h = 0: U = -l0 * integral of
 // E dh' (dU = E dl), with the same clamps as the volume (E held at the end stop, none beyond
 // max_contraction). Zero for Tondu-Lopez.

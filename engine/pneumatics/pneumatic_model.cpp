@@ -78,6 +78,7 @@ PneumaticModel compile_pneumatics(const dsl::PneumaticsConfig& cfg, const model:
                   "' no volume at its largest stretch",
               "check the fitted coefficients and max_stretch");
   }
+  for (const auto& t : pm.types) pm.volume_curves.push_back(volume_curve(t, force_model));
   auto type_index = [&](const std::string& name) {
     auto it = std::find(type_names.begin(), type_names.end(), name);
     return it == type_names.end() ? -1 : static_cast<int>(it - type_names.begin());

@@ -66,6 +66,7 @@ struct SupplyModel {
 
 struct PneumaticModel {
   std::vector<MuscleType> types;
+  std::vector<VolumeCurve> volume_curves;  // one per type, for force_model (compile_pneumatics fills it)
   std::vector<JointActuation> joints;
   std::vector<PressureLine> lines;  // 2 per joint
   FlowLaw flow;

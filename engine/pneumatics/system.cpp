@@ -24,7 +24,8 @@ double line_geometry(const PneumaticModel& pm, const PressureLine& line, const d
       lever_out[si++] = sp.efficiency * sp.mirror * sp.shortening * sp.moment_arm * std::cos(a);
     }
     h_out[mi++] = h;
-    v += muscle_volume(pm.types[static_cast<std::size_t>(m.type)], pm.force_model, m.l0, h);
+    const auto type = static_cast<std::size_t>(m.type);
+    v += muscle_volume(pm.types[type], pm.volume_curves[type], m.l0, h);
   }
   return v;
 }
@@ -46,8 +47,10 @@ void torques_from_state(const PneumaticModel& pm, const PneumaticState& s, doubl
 
 double line_volume(const PneumaticModel& pm, const PressureLine& line, const double* q) {
   double v = line.dead_volume;
-  for (const auto& m : line.muscles)
-    v += muscle_volume(pm.types[static_cast<std::size_t>(m.type)], pm.force_model, m.l0, muscle_contraction(m, q));
+  for (const auto& m : line.muscles) {
+    const auto type = static_cast<std::size_t>(m.type);
+    v += muscle_volume(pm.types[type], pm.volume_curves[type], m.l0, muscle_contraction(m, q));
+  }
   return v;
 }
 

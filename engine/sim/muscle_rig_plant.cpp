@@ -18,6 +18,7 @@ MuscleRigPlant::MuscleRigPlant(MuscleRigOptions options) : Plant(rig_interfaces(
   if (!(o_.rest_length > 0) || !(o_.load > 0) || !(o_.substep > 0))
     throw InputError(fmt::format("actuator test rig: rest length {} m, load {} kg and substep {} s must be positive", o_.rest_length, o_.load,
                                  o_.substep));
+  volume_ = pneumatics::volume_curve(o_.muscle, o_.force_model);
   do_reset();
 }
 
@@ -27,7 +28,7 @@ void MuscleRigPlant::do_reset() {
   h_ = m.stretch_stiffness > 0 ? -m.max_stretch - o_.load * o_.gravity / m.stretch_stiffness : -m.max_stretch;
   l_ = o_.rest_length * (1 - h_);
   ldot_ = 0;
-  chamber_ = pneumatics::Chamber{o_.gas.atmosphere, 0, pneumatics::muscle_volume(m, o_.force_model, o_.rest_length, h_) + m.fitting_volume};
+  chamber_ = pneumatics::Chamber{o_.gas.atmosphere, 0, pneumatics::muscle_volume(m, volume_, o_.rest_length, h_) + m.fitting_volume};
   chamber_.m = chamber_.p * chamber_.v / (pneumatics::kGasConstantAir * o_.gas.temperature);
   valve_[0] = valve_[1] = pneumatics::ValveState{};
   duty_[0] = duty_[1] = 0;
@@ -59,7 +60,7 @@ seam::Ticks MuscleRigPlant::do_advance(seam::Ticks n) {
   for (seam::Ticks k = 0; k < n; ++k) {
     const double t = seconds_at(now() + k);
     for (int v = 0; v < 2; ++v) pneumatics::update_valve(valve_[v], pneumatics::pwm_command(duty_[v], o_.timing.period, t), t, o_.timing);
-    const double v_new = pneumatics::muscle_volume(o_.muscle, o_.force_model, l0, h_) + o_.muscle.fitting_volume;
+    const double v_new = pneumatics::muscle_volume(o_.muscle, volume_, l0, h_) + o_.muscle.fitting_volume;
     (void)pneumatics::step_chamber(chamber_, v_new, {valve_[0].open ? 1.0 : 0.0, valve_[1].open ? 1.0 : 0.0}, o_.supply_absolute, o_.gas, dt);
     const double f = pneumatics::muscle_force(o_.muscle, o_.force_model, chamber_.p - o_.gas.atmosphere, h_);
     // The mass hangs below: the length grows with gravity and shrinks with tension.

@@ -47,6 +47,7 @@ class MuscleRigPlant : public seam::Plant {
 
  private:
   MuscleRigOptions o_;
+  pneumatics::VolumeCurve volume_;  // the muscle's breakpoints, found once
   double duty_[2] = {0, 0};  // inlet, outlet after the interlock
   pneumatics::Chamber chamber_;
   pneumatics::ValveState valve_[2];
