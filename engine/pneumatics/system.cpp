@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -12,16 +13,28 @@ constexpr double kR = kGasConstantAir;
 
 namespace {
 
+// The last lever angle's sine and cosine: a joint's flexor and extensor lines come one after the
+// other and turn their levers through the same angle, so the second reuses the first's.
+struct LeverTrig {
+  double a = std::numeric_limits<double>::quiet_NaN(), sin = 0, cos = 1;
+  void at(double angle) {
+    if (angle == a) return;
+    a = angle;
+    sin = std::sin(angle);
+    cos = std::cos(angle);
+  }
+};
+
 // The line's volume at q; records each muscle's contraction and each span's lever in s.
 double line_geometry(const PneumaticModel& pm, const PressureLine& line, const double* q, double* h_out, double* lever_out,
-                     std::size_t& mi, std::size_t& si) {
+                     std::size_t& mi, std::size_t& si, LeverTrig& trig) {
   double v = line.dead_volume;
   for (const auto& m : line.muscles) {
     double h = m.h_ref;
     for (const auto& sp : m.spans) {
-      const double a = sp.mirror * q[sp.joint] - sp.reference;
-      h += sp.shortening * sp.moment_arm * std::sin(a) / m.l0;
-      lever_out[si++] = sp.efficiency * sp.mirror * sp.shortening * sp.moment_arm * std::cos(a);
+      trig.at(sp.mirror * q[sp.joint] - sp.reference);
+      h += sp.shortening * sp.moment_arm * trig.sin / m.l0;
+      lever_out[si++] = sp.efficiency * sp.mirror * sp.shortening * sp.moment_arm * trig.cos;
     }
     h_out[mi++] = h;
     const auto type = static_cast<std::size_t>(m.type);
@@ -101,9 +114,10 @@ PneumaticState initial_state(const PneumaticModel& pm, std::span<const double> q
   s.contraction.resize(static_cast<std::size_t>(pm.muscle_count()));
   s.lever.resize(spans);
   std::size_t mi = 0, si = 0;
+  LeverTrig trig;
   for (std::size_t i = 0; i < pm.lines.size(); ++i) {
     auto& l = s.lines[i];
-    l.volume = line_geometry(pm, pm.lines[i], q.data(), s.contraction.data(), s.lever.data(), mi, si);
+    l.volume = line_geometry(pm, pm.lines[i], q.data(), s.contraction.data(), s.lever.data(), mi, si, trig);
     l.pressure = pm.atmosphere + (gauge_pressures.empty() ? 0.0 : gauge_pressures[i]);
     l.mass = l.pressure * l.volume / (kR * pm.temperature);
   }
@@ -160,6 +174,7 @@ void step(const PneumaticModel& pm, const PneumaticOptions& opt, PneumaticState&
   const double ps = finite ? s.supply_pressure : pm.supply.regulator_absolute;
   double drawn = 0.0;
   std::size_t mi = 0, si = 0;
+  LeverTrig trig;
   for (std::size_t i = 0; i < s.lines.size(); ++i) {
     auto& l = s.lines[i];
     double open_in = 0.0, open_out = 0.0;
@@ -171,7 +186,7 @@ void step(const PneumaticModel& pm, const PneumaticOptions& opt, PneumaticState&
       open_in = effective_duty(l.duty[0], pm.timing);
       open_out = effective_duty(l.duty[1], pm.timing);
     }
-    const double v_new = line_geometry(pm, pm.lines[i], q.data(), s.contraction.data(), s.lever.data(), mi, si);
+    const double v_new = line_geometry(pm, pm.lines[i], q.data(), s.contraction.data(), s.lever.data(), mi, si, trig);
     Chamber c{l.pressure, l.mass, l.volume};
     const ChamberFlow f = step_chamber(c, v_new, {open_in, open_out}, ps, {pm.flow, T, pm.atmosphere, n}, dt);
     l.pressure = c.p;
