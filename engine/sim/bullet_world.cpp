@@ -325,11 +325,21 @@ Eigen::Isometry3d BulletWorld::body_pose() const {
 Vector3d BulletWorld::body_velocity() const { return eig(impl_->body->getBaseVel()); }
 Vector3d BulletWorld::body_angular_velocity() const { return eig(impl_->body->getBaseOmega()); }
 
-Vector3d BulletWorld::link_com(int link) const { return eig(impl_->body->localPosToWorld(link, btVector3(0, 0, 0))); }
+// A point given in a link's principal frame, in the world. A link with a collider reads the
+// collider's transform, which Bullet sets after every step (and set_state() sets): that frame is
+// the link's, and it saves localPosToWorld's walk up the tree, which the divergence check and the
+// ground's forces paid for every link at every step.
+Vector3d BulletWorld::link_point(int link, const Vector3d& local) const {
+  const auto* col = impl_->body->getLink(link).m_collider;
+  if (col) return eig(col->getWorldTransform() * bt(local));
+  return eig(impl_->body->localPosToWorld(link, bt(local)));
+}
+
+Vector3d BulletWorld::link_com(int link) const { return link_point(link, Vector3d::Zero()); }
 
 Vector3d BulletWorld::foot_position(int leg) const {
   const auto f = static_cast<std::size_t>(leg);
-  return eig(impl_->body->localPosToWorld(rd_.feet[f].link, bt(impl_->foot_local[f])));
+  return link_point(rd_.feet[f].link, impl_->foot_local[f]);
 }
 
 Vector3d BulletWorld::point_on_link(int link, const Vector3d& p0) const {

@@ -104,6 +104,7 @@ class BulletWorld {
   void read_contacts(double dt);
   void review_joint_damping(double dt);
   void set_damping_row(int joint, bool implicit);
+  Eigen::Vector3d link_point(int link, const Eigen::Vector3d& in_principal_frame) const;
 
   RobotDynamics rd_;
   BulletWorldOptions o_;

@@ -230,6 +230,30 @@ TEST(BulletWorld, RobotMatchesForwardKinematicsOnEveryLeg) {
   }
 }
 
+// link_com() and foot_position() read the colliders' transforms, point_on_link() walks the tree:
+// after steps that move every link (the robot falls and its joints swing) they must still agree.
+TEST(BulletWorld, LinkCentresAndFeetFromCollidersAgreeWithTheTreeAfterSteps) {
+  const auto m = test::robot5();
+  const auto rd = robot_dynamics(m);
+  BulletWorld w(rd, BulletWorldOptions{}, {});
+  std::vector<double> q(static_cast<std::size_t>(m.joint_count()));
+  for (const auto& leg : m.legs)
+    for (int j = 0; j < leg.dof(); ++j) q[static_cast<std::size_t>(leg.first_joint + j)] = leg.rom[static_cast<std::size_t>(j)].min;
+  Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
+  body.translation() = Vector3d(0, 0, 0.6);
+  w.set_state(body, q);
+  std::vector<double> tau(q.size(), 2.0);
+  const Vector3d com0 = w.link_com(5);
+  for (int k = 0; k < 200; ++k) w.step(1e-3, tau, Vector3d::Zero());
+  EXPECT_GT((w.link_com(5) - com0).norm(), 0.05);  // it did move
+  for (int i = 0; i < w.link_count(); ++i) {
+    const auto& l = rd.links[static_cast<std::size_t>(i)];
+    EXPECT_LT((w.link_com(i) - w.point_on_link(i, l.com)).norm(), 1e-12) << l.name;
+  }
+  for (std::size_t f = 0; f < rd.feet.size(); ++f)
+    EXPECT_LT((w.foot_position(static_cast<int>(f)) - w.point_on_link(rd.feet[f].link, rd.feet[f].point)).norm(), 1e-12) << f;
+}
+
 TEST(RobotDynamics, MassesAxesAndAssumptionsOfRobotV) {
   const auto m = test::robot5();
   const auto rd = robot_dynamics(m);
