@@ -43,6 +43,11 @@ constexpr int kGroundGroup = 1, kRobotGroup = 2;
 // none is solved; at 2 ms the front and middle FT joints are.
 constexpr int kDampingReviewSteps = 50;
 constexpr double kImplicitDampingAbove = 1.0;
+// A joint far below the threshold is looked at only every kFarReviews-th review: its inertia would
+// have to fall 4 times to need the row and 8 times to ring out of control, which a leg's pose does
+// not do in 200 ms. (At 1 ms most joints sit below 0.1; the review of all 24 cost 1 % of a run.)
+constexpr int kFarReviews = 4;
+constexpr double kFarBelow = kImplicitDampingAbove / kFarReviews;
 
 }  // namespace
 
@@ -66,6 +71,8 @@ struct BulletWorld::Impl {
                                                  // active (it visits every constraint it holds, every step)
   std::vector<double> unit_torque, response;      // review_joint_damping's scratch
   int steps_since_review = kDampingReviewSteps - 1;
+  int reviews = 0;                    // since set_state()
+  std::vector<double> damping_ratio;  // per joint, c dt / I at its last review
   std::vector<Vector3d> foot_local;  // per leg, in its tibia link's frame
   std::vector<int> collider_link;    // per collider: link index (-1 body)
 
@@ -214,12 +221,17 @@ void BulletWorld::review_joint_damping(double dt) {
   const auto nd = static_cast<std::size_t>(6 + mb->getNumDofs());
   impl_->unit_torque.assign(nd, 0.0);
   impl_->response.assign(nd, 0.0);
+  impl_->damping_ratio.resize(static_cast<std::size_t>(link_count()), 0.0);
+  const bool all = impl_->reviews++ % kFarReviews == 0;
   for (int i = 0; i < link_count(); ++i) {
+    double& ratio = impl_->damping_ratio[static_cast<std::size_t>(i)];
+    if (!all && ratio < kFarBelow) continue;
     const std::size_t k = 6 + static_cast<std::size_t>(mb->getLink(i).m_dofOffset);
     impl_->unit_torque[k] = 1;
     mb->calcAccelerationDeltasMultiDof(impl_->unit_torque.data(), impl_->response.data(), impl_->scratch_r, impl_->scratch_dv);
     impl_->unit_torque[k] = 0;
-    set_damping_row(i, o_.joint_damping * dt * impl_->response[k] > kImplicitDampingAbove);
+    ratio = o_.joint_damping * dt * impl_->response[k];  // c dt / I
+    set_damping_row(i, ratio > kImplicitDampingAbove);
   }
   impl_->steps_since_review = 0;
 }
@@ -249,6 +261,7 @@ void BulletWorld::set_state(const Eigen::Isometry3d& body, std::span<const doubl
   // A new pose: every joint's damping implicit (always stable) until the first step's review.
   for (int i = 0; i < static_cast<int>(impl_->damping.size()); ++i) set_damping_row(i, true);
   impl_->steps_since_review = kDampingReviewSteps - 1;
+  impl_->reviews = 0;  // the first review looks at every joint
 }
 
 void BulletWorld::stop_motion() {
