@@ -1,6 +1,7 @@
 #include "kinematics/forward.h"
 
 #include <cassert>
+#include <cmath>
 
 #include "common/errors.h"
 
@@ -19,6 +20,24 @@ inline model::Matrix3d chain(const LegModel& leg, const std::vector<model::Rotat
     r = r * model::rotation(rot.axis, a);
   }
   return r;
+}
+
+// R(axis, a) v without forming R (model::rotation's convention).
+inline Vector3d rotated(model::Axis axis, double a, const Vector3d& v) {
+  const double c = std::cos(a), s = std::sin(a);
+  switch (axis) {
+    case model::Axis::X: return {v.x(), c * v.y() - s * v.z(), s * v.y() + c * v.z()};
+    case model::Axis::Y: return {c * v.x() + s * v.z(), v.y(), -s * v.x() + c * v.z()};
+    case model::Axis::Z: break;
+  }
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()};
+}
+
+// chain(leg, rs, q) * v, the innermost rotation first: a rotation of a vector costs a sixth of a
+// matrix product, and foot_position() runs for every leg twice per control tick.
+inline Vector3d chain_applied(const LegModel& leg, const std::vector<model::Rotation>& rs, std::span<const double> q, Vector3d v) {
+  for (auto it = rs.rbegin(); it != rs.rend(); ++it) v = rotated(it->axis, it->joint >= 0 ? right_angle(leg, q, it->joint) + it->angle : it->angle, v);
+  return v;
 }
 
 void check_size(const LegModel& leg, std::span<const double> q) {
@@ -52,10 +71,10 @@ Vector3d foot_position(const LegModel& leg, std::span<const double> q) {
   assert(static_cast<int>(q.size()) == leg.dof());
   const int n = leg.dof();
   // Innermost first: p = C01 (l1 + C12 (l2 + Rz(cf) (l3 + Rz(ft) (l4 + l5)))), l5 the tarsus.
-  Vector3d v = model::rotation(model::Axis::Z, right_angle(leg, q, n - 1)) * leg.tibia_to_foot() + leg.l3;
-  v = model::rotation(model::Axis::Z, right_angle(leg, q, n - 2)) * v + leg.l2;
-  v = chain(leg, leg.c12, q) * v + leg.l1;
-  v = chain(leg, leg.c01, q) * v;
+  Vector3d v = rotated(model::Axis::Z, right_angle(leg, q, n - 1), leg.tibia_to_foot()) + leg.l3;
+  v = rotated(model::Axis::Z, right_angle(leg, q, n - 2), v) + leg.l2;
+  v = chain_applied(leg, leg.c12, q, v) + leg.l1;
+  v = chain_applied(leg, leg.c01, q, v);
   if (leg.side == model::Side::Left) v.y() = -v.y();
   return v;
 }
