@@ -25,22 +25,36 @@ struct LeverTrig {
   }
 };
 
+// One muscle's contraction at q; records each of its spans' lever.
+double muscle_geometry(const Muscle& m, const double* q, double* lever_out, std::size_t& si, LeverTrig& trig) {
+  double h = m.h_ref;
+  for (const auto& sp : m.spans) {
+    trig.at(sp.mirror * q[sp.joint] - sp.reference);
+    h += sp.shortening * sp.moment_arm * trig.sin / m.l0;
+    lever_out[si++] = sp.efficiency * sp.mirror * sp.shortening * sp.moment_arm * trig.cos;
+  }
+  return h;
+}
+
 // The line's volume at q; records each muscle's contraction and each span's lever in s.
 double line_geometry(const PneumaticModel& pm, const PressureLine& line, const double* q, double* h_out, double* lever_out,
                      std::size_t& mi, std::size_t& si, LeverTrig& trig) {
   double v = line.dead_volume;
   for (const auto& m : line.muscles) {
-    double h = m.h_ref;
-    for (const auto& sp : m.spans) {
-      trig.at(sp.mirror * q[sp.joint] - sp.reference);
-      h += sp.shortening * sp.moment_arm * trig.sin / m.l0;
-      lever_out[si++] = sp.efficiency * sp.mirror * sp.shortening * sp.moment_arm * trig.cos;
-    }
+    const double h = muscle_geometry(m, q, lever_out, si, trig);
     h_out[mi++] = h;
     const auto type = static_cast<std::size_t>(m.type);
     v += muscle_volume(pm.types[type], pm.volume_curves[type], m.l0, h);
   }
   return v;
+}
+
+// Every muscle's contraction and lever at q, without the volumes (for the torque at a step's start).
+void record_levers(const PneumaticModel& pm, PneumaticState& s, const double* q) {
+  std::size_t mi = 0, si = 0;
+  LeverTrig trig;
+  for (const auto& line : pm.lines)
+    for (const auto& m : line.muscles) s.contraction[mi++] = muscle_geometry(m, q, s.lever.data(), si, trig);
 }
 
 // Torques from the recorded geometry and the current pressures.
@@ -228,31 +242,20 @@ void advance(const PneumaticModel& pm, const PneumaticOptions& opt, PneumaticSta
              std::span<const double> qdot, double dt, std::span<double> tau) {
   const int n = std::max(1, static_cast<int>(std::ceil(dt / opt.substep - 1e-9)));
   const double h = dt / n;
+  // The step's torque is the one at its start: the levers where the joints are and the pressures
+  // the chambers hold. Bullet's step is symplectic Euler (velocity, then position), which with the
+  // force taken at the step's start is the leapfrog scheme, second order in the positions. A
+  // torque averaged over the step, or taken at its end, reads the pressures ahead of the motion,
+  // and that lead is first order in the step: the trapezoid mean used before left air walking's
+  // tracking errors 2.8-3.9 % low at 1 ms against 0.25 ms (README, convergence study).
+  record_levers(pm, s, q.data());
+  torques_from_state(pm, s, tau.data(), tau.size());
   auto& qi = s.scratch_q;
-  auto& ti = s.scratch_tau;
   qi.resize(q.size());
-  ti.resize(tau.size());
-  // The step's torque is the trapezoid mean over its substeps, from the state at its start (the
-  // geometry recorded at the end of the last step) to its end. The mean of the substeps' end
-  // values alone leads by half a substep, and with one substep per step the whole step: the
-  // walking metrics then moved 3 % between 1 ms and 0.25 ms.
-  bool same_start = s.end_tau.size() == tau.size() && s.end_pressure.size() == s.lines.size();
-  for (std::size_t i = 0; same_start && i < s.lines.size(); ++i) same_start = s.end_pressure[i] == s.lines[i].pressure;
-  if (same_start)
-    std::copy(s.end_tau.begin(), s.end_tau.end(), ti.begin());
-  else
-    torques_from_state(pm, s, ti.data(), ti.size());
-  for (std::size_t j = 0; j < tau.size(); ++j) tau[j] = 0.5 * ti[j] / n;
   for (int i = 1; i <= n; ++i) {
     for (std::size_t j = 0; j < qi.size(); ++j) qi[j] = q[j] + qdot[j] * h * i;
     step(pm, opt, s, qi, h);
-    torques_from_state(pm, s, ti.data(), ti.size());
-    const double w = i == n ? 0.5 / n : 1.0 / n;
-    for (std::size_t j = 0; j < tau.size(); ++j) tau[j] += w * ti[j];
   }
-  s.end_tau.assign(ti.begin(), ti.end());
-  s.end_pressure.resize(s.lines.size());
-  for (std::size_t i = 0; i < s.lines.size(); ++i) s.end_pressure[i] = s.lines[i].pressure;
 }
 
 }  // namespace blaberus::pneumatics

@@ -48,10 +48,7 @@ struct PneumaticState {
   // Geometry of the last step, muscles and their spans in line order: contraction per muscle,
   // and per span the torque per newton of tension (eq. 44's efficiency * r cos(theta), signed).
   std::vector<double> contraction, lever;
-  std::vector<double> scratch_q, scratch_tau;  // advance()'s work space
-  // advance()'s torque at the end of its last substep and the line pressures it came from: the
-  // next step's start, unless something has set the pressures since.
-  std::vector<double> end_tau, end_pressure;
+  std::vector<double> scratch_q;  // advance()'s work space
 };
 inline constexpr std::size_t kInterlockLogSize = 1000;
 
@@ -71,7 +68,8 @@ void joint_torques(const PneumaticModel& pm, const PneumaticState& s, std::span<
 double line_gauge_pressure(const PneumaticModel& pm, const PneumaticState& s, int line);
 
 // A plant step of length dt in substeps of opt.substep (the last one shorter), the joints moving
-// linearly from q with velocity qdot; tau receives the time-averaged joint torque.
+// linearly from q with velocity qdot; tau receives the joint torque at the step's start (the
+// joints at q, the pressures as they are): the torque to hold over the rigid-body step.
 void advance(const PneumaticModel& pm, const PneumaticOptions& opt, PneumaticState& s, std::span<const double> q,
              std::span<const double> qdot, double dt, std::span<double> tau);
 

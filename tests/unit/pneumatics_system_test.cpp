@@ -233,7 +233,7 @@ TEST(Torque, FlexorPressureTurnsTheJointItsWayOnBothSides) {
   EXPECT_EQ(pm.joints[3].flexion, -pm.joints[3 + 12].flexion);
 }
 
-TEST(Advance, SubstepsAndAveragedTorque) {
+TEST(Advance, SubstepsAndTheTorqueAtTheStepsStart) {
   const auto r = pneumatic_robot5();
   const auto& pm = r.pm;
   const auto q = mid_rom(pm);
@@ -245,11 +245,17 @@ TEST(Advance, SubstepsAndAveragedTorque) {
   set_duties(pm, a, d);
   set_duties(pm, b, d);
   const PneumaticOptions opt{dsl::ValveModelKind::Averaged, 5e-4};
+  // The torque handed to the rigid-body step is the one at the step's start (leapfrog with
+  // Bullet's symplectic Euler), not the one the filling line reaches at its end.
+  std::vector<double> at_start(q.size()), at_end(q.size());
+  joint_torques(pm, a, q, at_start);
   advance(pm, opt, a, q, qdot, 0.1, tau);
+  joint_torques(pm, a, q, at_end);
+  for (std::size_t j = 0; j < q.size(); ++j) EXPECT_NEAR(tau[j], at_start[j], 1e-12 * (1 + std::abs(at_start[j]))) << j;
+  EXPECT_GT(std::abs(at_end[0] - at_start[0]), 0.1);  // the inlet filled line 0 meanwhile
   for (int k = 0; k < 200; ++k) step(pm, opt, b, q, 5e-4);
   EXPECT_DOUBLE_EQ(a.lines[0].pressure, b.lines[0].pressure);
   EXPECT_NEAR(a.t, 0.1, 1e-12);
-  EXPECT_GT(std::abs(tau[0]), 0.0);
   // A joint moving during the step changes the line volume as it goes.
   auto c = initial_state(pm, q);
   qdot[3] = 1.0;
