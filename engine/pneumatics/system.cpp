@@ -242,20 +242,33 @@ void advance(const PneumaticModel& pm, const PneumaticOptions& opt, PneumaticSta
              std::span<const double> qdot, double dt, std::span<double> tau) {
   const int n = std::max(1, static_cast<int>(std::ceil(dt / opt.substep - 1e-9)));
   const double h = dt / n;
-  // The step's torque is the one at its start: the levers where the joints are and the pressures
-  // the chambers hold. Bullet's step is symplectic Euler (velocity, then position), which with the
-  // force taken at the step's start is the leapfrog scheme, second order in the positions. A
-  // torque averaged over the step, or taken at its end, reads the pressures ahead of the motion,
-  // and that lead is first order in the step: the trapezoid mean used before left air walking's
-  // tracking errors 2.8-3.9 % low at 1 ms against 0.25 ms (README, convergence study).
-  record_levers(pm, s, q.data());
-  torques_from_state(pm, s, tau.data(), tau.size());
+  // The step's torque is the one at its start: the pressures the chambers hold, on the levers
+  // where the last step's end put the joints. Bullet's step is symplectic Euler (velocity, then
+  // position), which with the force taken at the step's start is the leapfrog scheme, second order
+  // in the positions; the last step's end geometry is off the joints by dt^2 times their
+  // acceleration, which keeps that order. A torque averaged over the step, or taken at its end,
+  // reads the pressures ahead of the motion, and that lead is first order in the step: the
+  // trapezoid mean used before left air walking's tracking errors 2.8-3.9 % low at 1 ms against
+  // 0.25 ms (README, convergence study). Where the pressures were set since (a reset, a
+  // precharge), the levers are taken where the joints are.
+  bool cached = s.end_tau.size() == tau.size() && s.end_pressure.size() == s.lines.size();
+  for (std::size_t i = 0; cached && i < s.lines.size(); ++i) cached = s.end_pressure[i] == s.lines[i].pressure;
+  if (cached) {
+    std::copy(s.end_tau.begin(), s.end_tau.end(), tau.begin());
+  } else {
+    record_levers(pm, s, q.data());
+    torques_from_state(pm, s, tau.data(), tau.size());
+  }
   auto& qi = s.scratch_q;
   qi.resize(q.size());
   for (int i = 1; i <= n; ++i) {
     for (std::size_t j = 0; j < qi.size(); ++j) qi[j] = q[j] + qdot[j] * h * i;
     step(pm, opt, s, qi, h);
   }
+  s.end_tau.resize(tau.size());
+  torques_from_state(pm, s, s.end_tau.data(), s.end_tau.size());
+  s.end_pressure.resize(s.lines.size());
+  for (std::size_t i = 0; i < s.lines.size(); ++i) s.end_pressure[i] = s.lines[i].pressure;
 }
 
 }  // namespace blaberus::pneumatics

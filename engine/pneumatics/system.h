@@ -49,6 +49,9 @@ struct PneumaticState {
   // and per span the torque per newton of tension (eq. 44's efficiency * r cos(theta), signed).
   std::vector<double> contraction, lever;
   std::vector<double> scratch_q;  // advance()'s work space
+  // advance()'s torque at the end of its last substep and the line pressures it came from: the
+  // next step's start, unless something has set the pressures since.
+  std::vector<double> end_tau, end_pressure;
 };
 inline constexpr std::size_t kInterlockLogSize = 1000;
 
