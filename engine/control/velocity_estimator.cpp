@@ -33,8 +33,11 @@ double VelocityEstimator::update(int j, double q, double t) {
   const double dt = t - prev_t_[k];
   if (!(dt > 0) || !std::isfinite(q)) return v;
   const double diff = (q - prev_q_[k]) / dt;
-  const double a = std::isinf(fc_) ? 1.0 : -std::expm1(-2.0 * std::numbers::pi * fc_ * dt);
-  v += a * (diff - v);
+  if (dt != gain_dt_) {
+    gain_dt_ = dt;
+    gain_ = std::isinf(fc_) ? 1.0 : -std::expm1(-2.0 * std::numbers::pi * fc_ * dt);
+  }
+  v += gain_ * (diff - v);
   prev_q_[k] = q;
   prev_t_[k] = t;
   return v;

@@ -29,6 +29,7 @@ class VelocityEstimator {
  private:
   double fc_ = 0;
   std::vector<double> prev_q_, prev_t_, v_;
+  double gain_dt_ = -1, gain_ = 1;  // the filter gain for the last interval (every joint and tick share it)
   std::vector<char> primed_;
 };
 
