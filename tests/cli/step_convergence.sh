@@ -2,8 +2,9 @@
 # The convergence test (issue 21): ground walking at the default physics step against the 0.25 ms
 # reference, short (6 s, 8 runs per step that differ by 1e-4 of the joint damping), every metric
 # within the 2 % band or not distinguishable from it (engine/tools/step_convergence.py). A default
-# change that moves the answers fails here. Then the tool's teeth: a 10 ms step at 100 Hz control
-# must fail the band, and a bad argument is exit 2.
+# change that moves the answers fails here. Then the tool's teeth: a 5 ms step at 200 Hz control
+# must fail the band, a 10 ms step at 100 Hz (where the muscle loop of the light joints diverges)
+# is a failed run, exit 2, and so is a bad argument.
 source "$(dirname "$0")/lib/preamble.bash" "$@"
 
 tool=engine/tools/step_convergence.py
@@ -26,10 +27,19 @@ PY
 grep -q "| default | mean joint error \[deg\] |" "$tmp/default.md" || fail "no table row for the default step"
 
 set +e
-python3 "$tool" --cli "$exe" --duration 6s --members 3 --step 10ms@100Hz --json "$tmp/coarse.json" --table "$tmp/coarse.md" --check
+python3 "$tool" --cli "$exe" --duration 6s --members 3 --step 5ms@200Hz --json "$tmp/coarse.json" --table "$tmp/coarse.md" --check
 rc=$?
 set -e
-[ "$rc" = 1 ] || { cat "$tmp/coarse.md" >&2 || true; fail "a 10 ms step at 100 Hz passed the band (exit $rc)"; }
+[ "$rc" = 1 ] || { cat "$tmp/coarse.md" >&2 || true; fail "a 5 ms step at 200 Hz passed the band (exit $rc)"; }
+grep -q "| 5ms @ 200Hz | mean joint error \[deg\] | .* | NO |" "$tmp/coarse.md" || fail "the 5 ms step's joint error is not the failing row"
+
+set +e
+python3 "$tool" --cli "$exe" --duration 3s --members 2 --step 10ms@100Hz --table "$tmp/diverged.md" >"$tmp/diverged.out" 2>&1
+rc=$?
+set -e
+[ "$rc" = 2 ] || fail "a diverging 10 ms step exited $rc, not 2"
+grep -q "a run failed: .*physics_step=10ms" "$tmp/diverged.out" || fail "the failed run is not named: $(cat "$tmp/diverged.out")"
+grep -q "the simulation diverged" "$tmp/diverged.out" || fail "the run's fault is not passed on"
 
 set +e
 python3 "$tool" --cli "$exe" --step 1ms >"$tmp/bad.out" 2>&1

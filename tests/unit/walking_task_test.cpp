@@ -71,11 +71,11 @@ TEST(WalkingTask, TheSameControllerDrivesTheKinematicPlant) {
 TEST(WalkingTask, AFaultedRunFailsExitsOneAndDrawsNothingPastTheFault) {
   const auto dir = test::fresh_temp_dir("fault");
   // A divergence guard below what the legs reach as the robot drops at the start: the run stops at
-  // 0.011 s; a snapshot is asked for before it and at 3 s.
-  const auto r = test::run_cli("run scenarios/ground_walking_tripod.yaml --set \"dynamics.divergence.max_joint_velocity=6 rad/s\" "
+  // 0.014 s; a snapshot is asked for before it and at 3 s.
+  const auto r = test::run_cli("run scenarios/ground_walking_tripod.yaml --set \"dynamics.divergence.max_joint_velocity=7 rad/s\" "
                                "--set walking.duration=3.5s --set \"render.at=[0.005 s, 3 s]\" --out " + dir.string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("run failed: the run stopped on a fault (t=0.011 s: the simulation diverged: joint RR.cf"), std::string::npos)
+  EXPECT_NE(r.output.find("run failed: the run stopped on a fault (t=0.014 s: the simulation diverged: joint RR.cf"), std::string::npos)
       << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "snapshots/iso_0.005s.png"));
   EXPECT_FALSE(std::filesystem::exists(dir / "snapshots/iso_3.000s.png")) << "no frame past the fault";
