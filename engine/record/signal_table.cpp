@@ -8,7 +8,6 @@
 #include <fstream>
 #include <limits>
 #include <set>
-#include <sstream>
 
 #include "common/errors.h"
 #include "common/text.h"
@@ -70,14 +69,6 @@ bool parse_number(std::string_view s, double& out) {
   return ec == std::errc() && p == last;
 }
 
-std::string read_whole(const std::filesystem::path& file, const char* what) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(fmt::format("cannot open {} '{}'", what, file.string()));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 bool is_partial(const std::filesystem::path& p) { return p.extension() == ".partial"; }
 
 }  // namespace
@@ -87,43 +78,55 @@ SignalTable::SignalTable(std::filesystem::path source, std::vector<double> time,
 
 SignalTable SignalTable::read_csv(const std::filesystem::path& file) {
   const CsvSource src{file.string()};
-  const std::string text = read_whole(file, "signal file");
-  std::vector<std::string_view> lines;
-  for (std::size_t start = 0; start < text.size();) {
-    const std::size_t nl = text.find('\n', start);
-    if (nl == std::string::npos && is_partial(file) && !lines.empty()) break;  // cut-off last row
-    const std::size_t end = nl == std::string::npos ? text.size() : nl;
-    std::string_view line(text.data() + start, end - start);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    lines.push_back(line);
-    start = end + 1;
-  }
-  while (!lines.empty() && lines.back().empty()) lines.pop_back();  // blank lines an editor left at the end
-  if (lines.empty()) src.fail(0, 0, "the file is empty; expected a header 'time [s],name [unit],...'");
+  // Read line by line: a 60 s run logged at 1 kHz is 226 MB of text, and holding it whole beside
+  // the parsed columns took the report.html pass to 560 MB.
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(fmt::format("cannot open signal file '{}'", file.string()));
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(file, ec);
+  const bool partial = is_partial(file);
 
-  const auto header = split_cells(lines[0]);
-  if (header[0].text != "time [s]")
-    src.fail(1, 1, fmt::format("the first header cell is '{}', expected 'time [s]'", header[0].text));
+  std::size_t header_cells = 0;  // 0: no header yet
   std::vector<SignalColumn> columns;
-  std::set<std::string, std::less<>> seen;
-  for (std::size_t c = 1; c < header.size(); ++c) {
-    auto [name, unit] = parse_header_cell(src, header[c]);
-    if (!seen.insert(name).second) src.fail(1, header[c].column, fmt::format("signal '{}' appears twice", name));
-    columns.push_back({std::move(name), std::move(unit), {}, {}});
-  }
-
   std::vector<double> time;
-  time.reserve(lines.size() - 1);
-  for (auto& col : columns) {
-    col.values.reserve(lines.size() - 1);
-    col.present.reserve(lines.size() - 1);
-  }
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    const int line_no = static_cast<int>(i + 1);
-    if (lines[i].empty()) src.fail(line_no, 1, "empty line; every row starts with its time");
-    const auto cells = split_cells(lines[i]);
-    if (cells.size() != header.size())
-      src.fail(line_no, 1, fmt::format("row has {} cells, the header has {}", cells.size(), header.size()));
+  std::string line;
+  int line_no = 0, first_blank = 0;  // a blank line is an error only when a row follows it
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (in.eof() && partial && line_no > 1) break;  // the cut-off last row of an interrupted run
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) {
+      if (first_blank == 0) first_blank = line_no;
+      continue;
+    }
+    if (first_blank != 0) {
+      if (header_cells == 0) src.fail(1, 1, "the first header cell is '', expected 'time [s]'");
+      src.fail(first_blank, 1, "empty line; every row starts with its time");
+    }
+    if (header_cells == 0) {
+      const auto cells = split_cells(line);
+      header_cells = cells.size();
+      if (cells[0].text != "time [s]")
+        src.fail(1, 1, fmt::format("the first header cell is '{}', expected 'time [s]'", cells[0].text));
+      std::set<std::string, std::less<>> seen;
+      for (std::size_t c = 1; c < cells.size(); ++c) {
+        auto [name, unit] = parse_header_cell(src, cells[c]);
+        if (!seen.insert(name).second) src.fail(1, cells[c].column, fmt::format("signal '{}' appears twice", name));
+        columns.push_back({std::move(name), std::move(unit), {}, {}});
+      }
+      continue;
+    }
+    const auto cells = split_cells(line);
+    if (time.empty() && bytes > 0) {  // size the columns from the first row's length
+      const std::size_t rows = static_cast<std::size_t>(bytes / (line.size() + 1)) + 16;
+      time.reserve(rows);
+      for (auto& col : columns) {
+        col.values.reserve(rows);
+        col.present.reserve(rows);
+      }
+    }
+    if (cells.size() != header_cells)
+      src.fail(line_no, 1, fmt::format("row has {} cells, the header has {}", cells.size(), header_cells));
     double t = 0.0;
     if (!parse_number(cells[0].text, t) || !std::isfinite(t))
       src.fail(line_no, cells[0].column, fmt::format("time '{}' is not a finite number", cells[0].text));
@@ -140,6 +143,7 @@ SignalTable SignalTable::read_csv(const std::filesystem::path& file) {
       col.present.push_back(present);
     }
   }
+  if (header_cells == 0) src.fail(0, 0, "the file is empty; expected a header 'time [s],name [unit],...'");
   return SignalTable(file, std::move(time), std::move(columns));
 }
 
