@@ -25,36 +25,22 @@ struct LeverTrig {
   }
 };
 
-// One muscle's contraction at q; records each of its spans' lever.
-double muscle_geometry(const Muscle& m, const double* q, double* lever_out, std::size_t& si, LeverTrig& trig) {
-  double h = m.h_ref;
-  for (const auto& sp : m.spans) {
-    trig.at(sp.mirror * q[sp.joint] - sp.reference);
-    h += sp.shortening * sp.moment_arm * trig.sin / m.l0;
-    lever_out[si++] = sp.efficiency * sp.mirror * sp.shortening * sp.moment_arm * trig.cos;
-  }
-  return h;
-}
-
 // The line's volume at q; records each muscle's contraction and each span's lever in s.
 double line_geometry(const PneumaticModel& pm, const PressureLine& line, const double* q, double* h_out, double* lever_out,
                      std::size_t& mi, std::size_t& si, LeverTrig& trig) {
   double v = line.dead_volume;
   for (const auto& m : line.muscles) {
-    const double h = muscle_geometry(m, q, lever_out, si, trig);
+    double h = m.h_ref;
+    for (const auto& sp : m.spans) {
+      trig.at(sp.mirror * q[sp.joint] - sp.reference);
+      h += sp.shortening * sp.moment_arm * trig.sin / m.l0;
+      lever_out[si++] = sp.efficiency * sp.mirror * sp.shortening * sp.moment_arm * trig.cos;
+    }
     h_out[mi++] = h;
     const auto type = static_cast<std::size_t>(m.type);
     v += muscle_volume(pm.types[type], pm.volume_curves[type], m.l0, h);
   }
   return v;
-}
-
-// Every muscle's contraction and lever at q, without the volumes (for the torque at a step's start).
-void record_levers(const PneumaticModel& pm, PneumaticState& s, const double* q) {
-  std::size_t mi = 0, si = 0;
-  LeverTrig trig;
-  for (const auto& line : pm.lines)
-    for (const auto& m : line.muscles) s.contraction[mi++] = muscle_geometry(m, q, s.lever.data(), si, trig);
 }
 
 // Torques from the recorded geometry and the current pressures.
@@ -256,8 +242,7 @@ void advance(const PneumaticModel& pm, const PneumaticOptions& opt, PneumaticSta
   if (cached) {
     std::copy(s.end_tau.begin(), s.end_tau.end(), tau.begin());
   } else {
-    record_levers(pm, s, q.data());
-    torques_from_state(pm, s, tau.data(), tau.size());
+    joint_torques(pm, s, q, tau);
   }
   auto& qi = s.scratch_q;
   qi.resize(q.size());
