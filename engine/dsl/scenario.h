@@ -131,10 +131,15 @@ struct OutputConfig {
 struct TensioningReflexConfig {
   std::string leg = "RF";
   std::vector<double> collapse_scales{0.5, 1.0, 2.0};
+  int members = 1;
   template <class A>
   void visit(A& a) {
     a.field("leg", leg, "the leg whose joint and foot errors are compared (the seed's figures 83-86: RF)");
     a.field("collapse_scales", collapse_scales, "run the comparison at the buckling model's collapse force times each of these", {.min = "0.01", .max = "100"});
+    a.field("members", members,
+            "runs per case, member k with the joint damping times 1 + k 1e-4 (physically nothing): air walking is chaotic, so the cases are "
+            "compared by their ensemble means",
+            {.min = "1", .max = "64"});
   }
 };
 

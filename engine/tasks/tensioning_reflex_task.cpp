@@ -5,6 +5,7 @@
 // errors and the foot error shrink".
 #include <fmt/format.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "analysis/walking_metrics.h"
@@ -30,18 +31,36 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 struct ReflexRun {
   double scale = 1;
   bool reflex = false;
+  int member = 0;
   std::string status;
   nlohmann::json metrics;
   analysis::WalkingTrace trace;
   std::vector<pneumatics::LineSlack> slack;  // the leg's lines: how often slack and buckled
 };
 
-// The scenario with the reflex switched and every muscle type's collapse force scaled.
-dsl::LoadedScenario variant(const dsl::LoadedScenario& loaded, bool reflex, double scale) {
+// The scenario with the reflex switched, every muscle type's collapse force scaled, and the
+// joint damping of ensemble member k nudged by k 1e-4 (step_convergence.py's members do the same).
+dsl::LoadedScenario variant(const dsl::LoadedScenario& loaded, bool reflex, double scale, int member) {
   dsl::LoadedScenario v = loaded;
   v.scenario.pneumatics.tensioning_reflex = reflex;
   for (auto& [name, type] : v.scenario.robot.pneumatics->muscle_types) type.buckling.collapse_force.si *= scale;
+  auto& damping = v.scenario.dynamics.joint_damping.si;
+  damping = damping > 0 ? damping * (1 + member * 1e-4) : member * 1e-5;
   return v;
+}
+
+struct MeanAndError {
+  double mean = 0, standard_error = 0;
+};
+
+MeanAndError mean_and_error(const std::vector<double>& x) {
+  MeanAndError m;
+  for (const double v : x) m.mean += v / static_cast<double>(x.size());
+  if (x.size() < 2) return m;
+  double ss = 0;
+  for (const double v : x) ss += (v - m.mean) * (v - m.mean);
+  m.standard_error = std::sqrt(ss / static_cast<double>(x.size() - 1) / static_cast<double>(x.size()));
+  return m;
 }
 
 // Before the trace takes the joint columns: per line of the leg, how often a muscle was slack or
@@ -66,8 +85,8 @@ std::vector<pneumatics::LineSlack> leg_slack(const dsl::LoadedScenario& v, const
   return pneumatics::line_slack(pm, q, p, lines, first);
 }
 
-ReflexRun run_one(TaskContext& ctx, bool reflex, double scale) {
-  const auto v = variant(ctx.loaded, reflex, scale);
+ReflexRun run_one(TaskContext& ctx, bool reflex, double scale, int member) {
+  const auto v = variant(ctx.loaded, reflex, scale, member);
   const auto plan = assemble::plan_gait(v, ctx.model);
   record::SignalRegistry registry;
   const auto& s = v.scenario;
@@ -79,10 +98,11 @@ ReflexRun run_one(TaskContext& ctx, bool reflex, double scale) {
                                .duration_key = "walking.duration",
                                .stop = &ctx.stop,
                                .progress = &ctx.progress,
-                               .progress_label = fmt::format("{} reflex, collapse x{:g}", reflex ? "with" : "without", scale)});
+                               .progress_label = fmt::format("{} reflex, collapse x{:g}, member {}", reflex ? "with" : "without", scale, member)});
   ReflexRun r;
   r.scale = scale;
   r.reflex = reflex;
+  r.member = member;
   r.status = std::string(seam::to_string(result.status));
   r.slack = leg_slack(v, ctx, run.memory(), s.tensioning_reflex.leg);
   r.trace = analysis::walking_trace_from_signals(run.memory(), run.rig().plant().layout(), run.rig().feet_meet_ground());
@@ -90,8 +110,8 @@ ReflexRun run_one(TaskContext& ctx, bool reflex, double scale) {
   r.trace.cycle_period = s.gait.generator == dsl::GaitGenerator::Tripod ? s.gait.tripod.period.si : 0.0;
   r.metrics = analysis::walking_metrics(r.trace);
   if (result.status == seam::RunStatus::Faulted)
-    throw RunError(fmt::format("tensioning_reflex: the run {} the reflex at collapse x{:g} did not finish: {}", reflex ? "with" : "without", scale,
-                               result.summary()));
+    throw RunError(fmt::format("tensioning_reflex: the run {} the reflex at collapse x{:g} (member {}) did not finish: {}", reflex ? "with" : "without",
+                               scale, member, result.summary()));
   return r;
 }
 
@@ -120,22 +140,27 @@ bool run_tensioning_reflex(TaskContext& ctx) {
   const auto& s = ctx.loaded.scenario;
   const auto& cfg = s.tensioning_reflex;
   const std::string& leg = cfg.leg;
+  const int members = cfg.members;
+  // runs[(scale * 2 + reflex) * members + member]
   std::vector<ReflexRun> runs;
   for (const double scale : cfg.collapse_scales)
-    for (const bool reflex : {false, true}) {
-      runs.push_back(run_one(ctx, reflex, scale));
-      if (ctx.stop) return false;
-    }
+    for (const bool reflex : {false, true})
+      for (int k = 0; k < members; ++k) {
+        runs.push_back(run_one(ctx, reflex, scale, k));
+        if (ctx.stop) return false;
+      }
   ctx.progress.finish();
 
-  // Per scale: the leg's mean absolute joint errors and mean foot error, without and with.
+  // Per case (scale, reflex): the leg's mean absolute joint errors and mean foot error, averaged
+  // over the members; per scale the paired with / without ratios, their mean and standard error.
   const auto& joints0 = runs.front().metrics["joints"];
   std::vector<std::string> joint_names;
   for (auto it = joints0.begin(); it != joints0.end(); ++it)
     if (it.value().value("leg", "") == leg) joint_names.push_back(it.key());
-  nlohmann::json out = {{"leg", leg}, {"runs", nlohmann::json::array()}, {"by_collapse_scale", nlohmann::json::array()}};
+  nlohmann::json out = {{"leg", leg}, {"members", members}, {"runs", nlohmann::json::array()}, {"by_collapse_scale", nlohmann::json::array()}};
   record::Table table;
-  table.title = fmt::format("{} tracking without and with the tensioning reflex (mean absolute error after {:g} s)", leg, s.walking.settle.si);
+  table.title = fmt::format("{} tracking without and with the tensioning reflex (mean absolute error after {:g} s{})", leg, s.walking.settle.si,
+                            members > 1 ? fmt::format(", mean of {} runs", members) : "");
   table.header = {"collapse force"};
   table.header.push_back("reflex");
   for (const auto& j : joint_names) table.header.push_back(j.substr(j.find('.') + 1) + " [deg]");
@@ -144,56 +169,87 @@ bool run_tensioning_reflex(TaskContext& ctx) {
   table.header.push_back("buckled, worst line");
   table.note = "slack: share of the time some muscle of the line was pushed shorter than it would be free at the line's pressure (below "
                "the reflex minimum); buckled: pushed beyond its collapse force. Per line in reflex_comparison.json.";
+  record::Table ratios;
+  ratios.title = fmt::format("{} error with / without the reflex{}", leg, members > 1 ? fmt::format(" (mean and standard error of {} paired runs)", members) : "");
+  ratios.header = {"collapse force"};
+  for (const auto& j : joint_names) ratios.header.push_back(j.substr(j.find('.') + 1));
+  ratios.header.push_back("foot");
+  ratios.note = "below 1: the reflex cuts the error; the seed (figures 84 and 86): every joint and the foot below 1.";
   double base_collapse = 0;
   for (const auto& [name, t] : s.robot.pneumatics->muscle_types) base_collapse = std::max(base_collapse, t.buckling.collapse_force.si);
-  std::vector<record::Metric> metrics;
+  auto worst = [](const ReflexRun& r, bool buckled) {
+    double w = 0;
+    for (const auto& l : r.slack) w = std::max(w, buckled ? l.buckled_share : l.slack_share);
+    return w;
+  };
+  auto foot_of = [&](const ReflexRun& r) { return json_number(r.metrics["feet"][leg]["mean_norm_in"]); };
+  auto joint_of = [&](const ReflexRun& r, const std::string& name) { return json_number(r.metrics["joints"][name]["mean_abs_deg"]); };
   for (const auto& r : runs) {
-    nlohmann::json j = {{"collapse_scale", r.scale}, {"reflex", r.reflex}, {"status", r.status}, {"joints_mean_abs_deg", nlohmann::json::object()}};
-    std::vector<std::string> row{fmt::format("{:g} N (x{:g})", base_collapse * r.scale, r.scale), r.reflex ? "with" : "without"};
-    for (const auto& name : joint_names) {
-      const double e = json_number(r.metrics["joints"][name]["mean_abs_deg"]);
-      j["joints_mean_abs_deg"][name] = e;
-      row.push_back(fmt::format("{:.2f}", e));
-    }
-    const double foot = json_number(r.metrics["feet"][leg]["mean_norm_in"]);
-    j["foot_mean_in"] = foot;
-    row.push_back(fmt::format("{:.3f}", foot));
-    double slack = 0, buckled = 0;
+    nlohmann::json j = {{"collapse_scale", r.scale}, {"reflex", r.reflex}, {"member", r.member}, {"status", r.status}, {"joints_mean_abs_deg", nlohmann::json::object()}};
+    for (const auto& name : joint_names) j["joints_mean_abs_deg"][name] = joint_of(r, name);
+    j["foot_mean_in"] = foot_of(r);
     j["lines"] = nlohmann::json::object();
-    for (const auto& l : r.slack) {
-      j["lines"][l.line] = {{"slack_share", l.slack_share}, {"buckled_share", l.buckled_share}, {"min_gauge_pa", l.min_gauge}};
-      slack = std::max(slack, l.slack_share);
-      buckled = std::max(buckled, l.buckled_share);
-    }
-    row.push_back(fmt::format("{:.1f} %", 100 * slack));
-    row.push_back(fmt::format("{:.1f} %", 100 * buckled));
-    table.rows.push_back(std::move(row));
+    for (const auto& l : r.slack) j["lines"][l.line] = {{"slack_share", l.slack_share}, {"buckled_share", l.buckled_share}, {"min_gauge_pa", l.min_gauge}};
     out["runs"].push_back(j);
   }
-  for (std::size_t i = 0; i + 1 < runs.size(); i += 2) {
-    const auto& off = out["runs"][i];
-    const auto& on = out["runs"][i + 1];
-    nlohmann::json c = {{"collapse_scale", runs[i].scale}, {"joint_error_ratio", nlohmann::json::object()}};
+  std::vector<record::Metric> metrics;
+  for (std::size_t si = 0; si < cfg.collapse_scales.size(); ++si) {
+    const double scale = cfg.collapse_scales[si];
+    auto case_runs = [&](bool reflex) {
+      std::vector<const ReflexRun*> v;
+      for (int k = 0; k < members; ++k) v.push_back(&runs[(si * 2 + (reflex ? 1 : 0)) * static_cast<std::size_t>(members) + static_cast<std::size_t>(k)]);
+      return v;
+    };
+    const auto off = case_runs(false), on = case_runs(true);
+    for (const auto* group : {&off, &on}) {
+      auto mean_of = [&](auto f) {
+        std::vector<double> x;
+        for (const auto* r : *group) x.push_back(f(*r));
+        return mean_and_error(x).mean;
+      };
+      std::vector<std::string> row{fmt::format("{:g} N (x{:g})", base_collapse * scale, scale), group == &on ? "with" : "without"};
+      for (const auto& name : joint_names) row.push_back(fmt::format("{:.2f}", mean_of([&](const ReflexRun& r) { return joint_of(r, name); })));
+      row.push_back(fmt::format("{:.3f}", mean_of(foot_of)));
+      row.push_back(fmt::format("{:.1f} %", 100 * mean_of([&](const ReflexRun& r) { return worst(r, false); })));
+      row.push_back(fmt::format("{:.1f} %", 100 * mean_of([&](const ReflexRun& r) { return worst(r, true); })));
+      table.rows.push_back(std::move(row));
+    }
+    auto paired = [&](auto f) {
+      std::vector<double> x;
+      for (int k = 0; k < members; ++k) x.push_back(f(*on[static_cast<std::size_t>(k)]) / f(*off[static_cast<std::size_t>(k)]));
+      return mean_and_error(x);
+    };
+    auto cell = [&](const MeanAndError& m) { return members > 1 ? fmt::format("{:.3f} ± {:.3f}", m.mean, m.standard_error) : fmt::format("{:.3f}", m.mean); };
+    nlohmann::json c = {{"collapse_scale", scale},
+                        {"joint_error_ratio", nlohmann::json::object()},
+                        {"joint_error_ratio_standard_error", nlohmann::json::object()}};
+    std::vector<std::string> ratio_row{fmt::format("{:g} N (x{:g})", base_collapse * scale, scale)};
     int shrunk = 0;
     for (const auto& name : joint_names) {
-      const double ratio = on["joints_mean_abs_deg"][name].get<double>() / off["joints_mean_abs_deg"][name].get<double>();
-      c["joint_error_ratio"][name] = ratio;
-      shrunk += ratio < 1.0;
+      const auto m = paired([&](const ReflexRun& r) { return joint_of(r, name); });
+      c["joint_error_ratio"][name] = m.mean;
+      c["joint_error_ratio_standard_error"][name] = m.standard_error;
+      ratio_row.push_back(cell(m));
+      shrunk += m.mean < 1.0;
     }
+    const auto foot = paired(foot_of);
+    ratio_row.push_back(cell(foot));
+    ratios.rows.push_back(std::move(ratio_row));
     c["joints_improved"] = shrunk;
     c["joints"] = joint_names.size();
-    c["foot_error_ratio"] = on["foot_mean_in"].get<double>() / off["foot_mean_in"].get<double>();
-    const std::string at = fmt::format("collapse x{:g}", runs[i].scale);
+    c["foot_error_ratio"] = foot.mean;
+    c["foot_error_ratio_standard_error"] = foot.standard_error;
+    const std::string at = fmt::format("collapse x{:g}", scale);
     metrics.push_back({fmt::format("{} joints whose error shrinks with the reflex, {}", leg, at), static_cast<double>(shrunk), "",
                        fmt::format("all {} (figs. 83-86)", joint_names.size())});
-    metrics.push_back({fmt::format("{} foot error with / without the reflex, {}", leg, at), c["foot_error_ratio"].get<double>(), "", "below 1"});
-    auto worst_buckled = [](const ReflexRun& r) {
+    metrics.push_back({fmt::format("{} foot error with / without the reflex, {}", leg, at), foot.mean, "", "below 1"});
+    auto mean_worst_buckled = [&](const std::vector<const ReflexRun*>& group) {
       double w = 0;
-      for (const auto& l : r.slack) w = std::max(w, l.buckled_share);
-      return 100 * w;
+      for (const auto* r : group) w += 100 * worst(*r, true) / static_cast<double>(group.size());
+      return w;
     };
-    metrics.push_back({fmt::format("{} time buckled, worst line, without the reflex, {}", leg, at), worst_buckled(runs[i]), "%", ""});
-    metrics.push_back({fmt::format("{} time buckled, worst line, with the reflex, {}", leg, at), worst_buckled(runs[i + 1]), "%", "none"});
+    metrics.push_back({fmt::format("{} time buckled, worst line, without the reflex, {}", leg, at), mean_worst_buckled(off), "%", ""});
+    metrics.push_back({fmt::format("{} time buckled, worst line, with the reflex, {}", leg, at), mean_worst_buckled(on), "%", "none"});
     out["by_collapse_scale"].push_back(c);
   }
   // What the reflex costs, offline: per joint's two lines over its range of motion.
@@ -218,9 +274,9 @@ bool run_tensioning_reflex(TaskContext& ctx) {
   write_file_atomic(ctx.run.file("reflex_comparison.json"), out.dump(2) + "\n");
   ctx.run.write_metrics(metrics);
 
-  // The leg's joints at the first scale, desired and both runs (like figures 83-86).
+  // The leg's joints at the first scale, desired and both runs of member 0 (like figures 83-86).
   const auto& a = runs[0].trace;
-  const auto& b = runs[1].trace;
+  const auto& b = runs[static_cast<std::size_t>(members)].trace;
   plot::MultiFigure fig;
   fig.title = fmt::format("{} joint angles without and with the tensioning reflex (collapse x{:g}; seed figures 83-86)", leg, runs[0].scale);
   fig.share_x = true;
@@ -258,7 +314,7 @@ bool run_tensioning_reflex(TaskContext& ctx) {
   rep.facts = {{"task", fmt::format("tensioning_reflex, {} air walking runs of {:g} s (metrics after {:g} s)", runs.size(), s.walking.duration.si,
                                     s.walking.settle.si)}};
   rep.metrics = metrics;
-  rep.tables = {table, budget};
+  rep.tables = {table, ratios, budget};
   rep.figures = {"figures/reflex_joint_angles_" + leg + ".png"};
   ctx.run.write_report(rep);
   return true;
