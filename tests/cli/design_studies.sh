@@ -38,9 +38,12 @@ assert all(r["robot.pneumatics.muscle_types.dmsp20.buckling.collapse_force"] == 
 for j in ("gamma", "beta", "alpha", "cf", "ft"):
     for r in rows.values():
         assert 0 < float(r[f"RF.{j} mean |error| [deg]"]) < 30, (j, r)
-# The reflex keeps every line charged from the vented start: it draws more air.
+# From the start pose's precharge the reflex fills the lines below their minimum at once (the
+# first 1.5 s track better) and then holds their outlets shut instead of venting: less air.
+foot = "RF mean foot position error [in]"
+assert float(rows["true"][foot]) < 0.9 * float(rows["false"][foot]), (rows["true"][foot], rows["false"][foot])
 air = "air per second at standard conditions [L/s]"
-assert float(rows["true"][air]) > float(rows["false"][air]), (rows["true"][air], rows["false"][air])
+assert float(rows["true"][air]) < float(rows["false"][air]), (rows["true"][air], rows["false"][air])
 PY
 "$exe" study run scenarios/studies/actuator_capacity.yaml --out "$tmp/capacity" --jobs 2 --quiet --set walking.duration=3s --set walking.settle=1.2s \
   || fail "actuator_capacity exited $?"

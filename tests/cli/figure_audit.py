@@ -31,8 +31,8 @@ SETS = {
     # With the animal comparison (seed 9.5) on, so its figures are audited too.
     "supported_walking": WALK + ["output.animal_comparison={}"], "seed_air_walking_cruse": WALK, "seed_air_walking_tripod": WALK,
     "seed_ground_walking_cruse": WALK, "seed_ground_walking_tripod": WALK,
-    "tensioning_reflex": ["walking.duration=1.2s", "tensioning_reflex.collapse_scales=[1]", "render.at=[]"],
-    "seed_tensioning_reflex": ["walking.duration=1.2s", "tensioning_reflex.collapse_scales=[1]", "render.at=[]"],
+    "tensioning_reflex": ["walking.duration=1.2s", "tensioning_reflex.collapse_scales=[1]", "tensioning_reflex.members=1", "render.at=[]"],
+    "seed_tensioning_reflex": ["walking.duration=1.2s", "tensioning_reflex.collapse_scales=[1]", "tensioning_reflex.members=1", "render.at=[]"],
     "gait_cruse": ["gait.duration=3s"], "gait_speed_change": [], "gait_tripod": ["gait.duration=2.4s"],
     "ik_reachable_grids": ["ik_grid.boxes.front.spacing=2in", "ik_grid.boxes.middle.spacing=2in",
                            "ik_grid.boxes.rear.spacing=2in"],

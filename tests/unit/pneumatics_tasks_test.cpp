@@ -53,28 +53,40 @@ TEST(PneumaticScenarios, JointStepTracksAndTheReflexCutsTheDelay) {
   EXPECT_EQ(value(m, "interlock conflicts, with reflex"), 0.0);
 }
 
-// Both runs start vented, so every muscle begins pushed shorter than it is free and buckles: the
-// reflex must cut the time the RF lines spend buckled (figures 83-86's cause).
-// 3 s of a tensioning_reflex scenario at the robot file's collapse force: the worst RF line's
-// buckled time [%] without and with the reflex.
-std::pair<double, double> buckled_without_and_with(const std::string& scenario) {
-  const auto m = run_scenario(scenario, "--set walking.duration=3s --set 'tensioning_reflex.collapse_scales=[1]'");
+// From a vented start every muscle begins pushed shorter than it is free and buckles: the reflex
+// must cut the time the RF lines spend buckled (figures 83-86's cause). 3 s of a tensioning_reflex
+// scenario, one run per case, at the robot file's collapse force: the worst RF line's buckled
+// time [%] without and with the reflex.
+std::pair<double, double> buckled_from_vented_start(const std::string& scenario) {
+  const auto m = run_scenario(scenario, "--set walking.duration=3s --set 'tensioning_reflex.collapse_scales=[1]' --set tensioning_reflex.members=1 "
+                                        "--set walking.initial.precharge=none");
   return {value(m, "RF time buckled, worst line, without the reflex, collapse x1"), value(m, "RF time buckled, worst line, with the reflex, collapse x1")};
 }
 
 TEST(PneumaticScenarios, TensioningReflexCutsTheTimeTheRFMusclesSpendBuckled) {
-  const auto [without, with] = buckled_without_and_with("tensioning_reflex");
+  const auto [without, with] = buckled_from_vented_start("tensioning_reflex");
   EXPECT_GT(without, 5.0);
   EXPECT_LT(with, 0.6 * without);
 }
 
-// The same on the seed-faithful preset (P control, eq. 40, switching valves), the controller the
-// seed's figures were made with: its lines buckle less often than the PD's, and the reflex still
-// keeps them from it.
-TEST(PneumaticScenarios, TensioningReflexOnTheSeedPresetCutsTheBuckledTimeToo) {
-  const auto [without, with] = buckled_without_and_with("seed_tensioning_reflex");
-  EXPECT_GT(without, 2.0);
-  EXPECT_LT(with, 0.25 * without);
+TEST(PneumaticScenarios, TensioningReflexOnTheSeedsRobotCutsTheBuckledTimeToo) {
+  const auto [without, with] = buckled_from_vented_start("seed_tensioning_reflex");
+  EXPECT_GT(without, 5.0);
+  EXPECT_LT(with, 0.6 * without);
+}
+
+// Figures 83-86 on the seed's robot (its P control, switching valves, the measured muscle), both
+// runs from the start pose's precharge, at the robot file's collapse force, 8 s: over an ensemble
+// the reflex cuts the mean error of every RF joint and of the RF foot, as the seed has it. 16
+// members, not the shipped 8: CF's ratio is 0.996 +- 0.004 with 8, 0.993 +- 0.003 with 16. Under
+// eq. 40 (a muscle taut at any pressure) every ratio is 1; with reflex_gain 0 the buckled time
+// stays at two thirds.
+TEST(PneumaticScenarios, TensioningReflexCutsEveryRFErrorOnTheSeedsRobot) {
+  const auto m = run_scenario("seed_tensioning_reflex", "--set 'tensioning_reflex.collapse_scales=[1]' --set tensioning_reflex.members=16");
+  EXPECT_EQ(value(m, "RF joints whose error shrinks with the reflex, collapse x1"), 5.0);
+  EXPECT_LT(value(m, "RF foot error with / without the reflex, collapse x1"), 0.98);
+  EXPECT_LT(value(m, "RF time buckled, worst line, with the reflex, collapse x1"),
+            0.5 * value(m, "RF time buckled, worst line, without the reflex, collapse x1"));
 }
 
 TEST(PneumaticScenarios, SwitchingValvesRunTheJointStepToo) {
