@@ -17,7 +17,7 @@ description: Robot V air walking with and without the tensioning reflex, bucklin
 task: tensioning_reflex
 walking:
   duration: 8 s
-  settle: 0 s          # the start counts: the seed's five cycles from the start of the walk
+  settle: 0 s          # the start counts (the seed averages over 5 cycles of the walk; 8 s is about 6.7 cycles of 1.2 s)
   initial: {precharge: inverse_statics}
 tensioning_reflex:
   leg: RF

@@ -137,8 +137,8 @@ struct TensioningReflexConfig {
     a.field("leg", leg, "the leg whose joint and foot errors are compared (the seed's figures 83-86: RF)");
     a.field("collapse_scales", collapse_scales, "run the comparison at the buckling model's collapse force times each of these", {.min = "0.01", .max = "100"});
     a.field("members", members,
-            "runs per case, member k with the joint damping times 1 + k 1e-4 (physically nothing): air walking is chaotic, so the cases are "
-            "compared by their ensemble means",
+            "runs per case, member k with the joint damping times 1 + k 1e-4 (k 1e-5 N m s/rad where it is 0; physically nothing): air "
+            "walking is chaotic, so the cases are compared by their ensemble means",
             {.min = "1", .max = "64"});
   }
 };

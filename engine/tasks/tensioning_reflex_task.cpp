@@ -1,8 +1,9 @@
 // The tensioning reflex against buckling in air walking (seed section 8.5.3, figures 82-86): the
 // same scenario runs without and with the reflex from the same initial state, at the buckling
 // model's collapse force and at each further scale of it the scenario asks for, and the leg's
-// joint-angle and foot-position errors are compared. The seed: with the reflex "all RF joint
-// errors and the foot error shrink".
+// joint-angle and foot-position errors are compared. Air walking is chaotic, so each case can be
+// an ensemble (tensioning_reflex.members, the joint damping nudged per member) compared by its
+// paired ratios. The seed: with the reflex "all RF joint errors and the foot error shrink".
 #include <fmt/format.h>
 
 #include <cmath>
@@ -45,7 +46,7 @@ dsl::LoadedScenario variant(const dsl::LoadedScenario& loaded, bool reflex, doub
   v.scenario.pneumatics.tensioning_reflex = reflex;
   for (auto& [name, type] : v.scenario.robot.pneumatics->muscle_types) type.buckling.collapse_force.si *= scale;
   auto& damping = v.scenario.dynamics.joint_damping.si;
-  damping = damping > 0 ? damping * (1 + member * 1e-4) : member * 1e-5;
+  damping = damping > 0 ? damping * (1 + member * 1e-4) : member * 1e-5;  // a factor would leave zero damping the same
   return v;
 }
 
@@ -174,7 +175,9 @@ bool run_tensioning_reflex(TaskContext& ctx) {
   ratios.header = {"collapse force"};
   for (const auto& j : joint_names) ratios.header.push_back(j.substr(j.find('.') + 1));
   ratios.header.push_back("foot");
-  ratios.note = "below 1: the reflex cuts the error; the seed (figures 84 and 86): every joint and the foot below 1.";
+  ratios.note = "below 1: the reflex cuts the error; the seed (figures 84 and 86): every joint and the foot below 1. Each cell is the mean of "
+                "the members' own with / without ratios (a pair shares its damping nudge), so it differs slightly from the ratio of the "
+                "tracking table's means.";
   double base_collapse = 0;
   for (const auto& [name, t] : s.robot.pneumatics->muscle_types) base_collapse = std::max(base_collapse, t.buckling.collapse_force.si);
   auto worst = [](const ReflexRun& r, bool buckled) {
@@ -201,12 +204,13 @@ bool run_tensioning_reflex(TaskContext& ctx) {
       return v;
     };
     const auto off = case_runs(false), on = case_runs(true);
+    auto group_mean = [](const std::vector<const ReflexRun*>& group, auto f) {
+      std::vector<double> x;
+      for (const auto* r : group) x.push_back(f(*r));
+      return mean_and_error(x).mean;
+    };
     for (const auto* group : {&off, &on}) {
-      auto mean_of = [&](auto f) {
-        std::vector<double> x;
-        for (const auto* r : *group) x.push_back(f(*r));
-        return mean_and_error(x).mean;
-      };
+      auto mean_of = [&](auto f) { return group_mean(*group, f); };
       std::vector<std::string> row{fmt::format("{:g} N (x{:g})", base_collapse * scale, scale), group == &on ? "with" : "without"};
       for (const auto& name : joint_names) row.push_back(fmt::format("{:.2f}", mean_of([&](const ReflexRun& r) { return joint_of(r, name); })));
       row.push_back(fmt::format("{:.3f}", mean_of(foot_of)));
@@ -224,32 +228,33 @@ bool run_tensioning_reflex(TaskContext& ctx) {
                         {"joint_error_ratio", nlohmann::json::object()},
                         {"joint_error_ratio_standard_error", nlohmann::json::object()}};
     std::vector<std::string> ratio_row{fmt::format("{:g} N (x{:g})", base_collapse * scale, scale)};
-    int shrunk = 0;
+    int shrunk = 0, shrunk_resolved = 0;
     for (const auto& name : joint_names) {
       const auto m = paired([&](const ReflexRun& r) { return joint_of(r, name); });
       c["joint_error_ratio"][name] = m.mean;
       c["joint_error_ratio_standard_error"][name] = m.standard_error;
       ratio_row.push_back(cell(m));
       shrunk += m.mean < 1.0;
+      shrunk_resolved += members > 1 && m.mean + 2 * m.standard_error < 1.0;
     }
     const auto foot = paired(foot_of);
     ratio_row.push_back(cell(foot));
     ratios.rows.push_back(std::move(ratio_row));
     c["joints_improved"] = shrunk;
+    c["joints_improved_by_two_standard_errors"] = shrunk_resolved;
     c["joints"] = joint_names.size();
     c["foot_error_ratio"] = foot.mean;
     c["foot_error_ratio_standard_error"] = foot.standard_error;
     const std::string at = fmt::format("collapse x{:g}", scale);
     metrics.push_back({fmt::format("{} joints whose error shrinks with the reflex, {}", leg, at), static_cast<double>(shrunk), "",
                        fmt::format("all {} (figs. 83-86)", joint_names.size())});
+    if (members > 1)
+      metrics.push_back({fmt::format("{} joints whose error shrinks by more than two standard errors, {}", leg, at), static_cast<double>(shrunk_resolved),
+                         "", ""});
     metrics.push_back({fmt::format("{} foot error with / without the reflex, {}", leg, at), foot.mean, "", "below 1"});
-    auto mean_worst_buckled = [&](const std::vector<const ReflexRun*>& group) {
-      double w = 0;
-      for (const auto* r : group) w += 100 * worst(*r, true) / static_cast<double>(group.size());
-      return w;
-    };
-    metrics.push_back({fmt::format("{} time buckled, worst line, without the reflex, {}", leg, at), mean_worst_buckled(off), "%", ""});
-    metrics.push_back({fmt::format("{} time buckled, worst line, with the reflex, {}", leg, at), mean_worst_buckled(on), "%", "none"});
+    auto buckled_percent = [&](const ReflexRun& r) { return 100 * worst(r, true); };
+    metrics.push_back({fmt::format("{} time buckled, worst line, without the reflex, {}", leg, at), group_mean(off, buckled_percent), "%", ""});
+    metrics.push_back({fmt::format("{} time buckled, worst line, with the reflex, {}", leg, at), group_mean(on, buckled_percent), "%", "none"});
     out["by_collapse_scale"].push_back(c);
   }
   // What the reflex costs, offline: per joint's two lines over its range of motion.
@@ -308,9 +313,11 @@ bool run_tensioning_reflex(TaskContext& ctx) {
   rep.title = "Tensioning reflex: " + s.name;
   rep.summary = fmt::format(
       "Air walking run {} times from the same initial state: without and with the tensioning reflex at each collapse-force scale of the "
-      "buckling model. The reflex adds to each line the offline minimum pressure that keeps its muscles from being pushed shorter than "
-      "their free length at the measured joint angle. Per-run numbers: reflex_comparison.json; the figure's data: reflex_joint_angles.csv.",
-      runs.size());
+      "buckling model, {} member(s) per case (member k with the joint damping times 1 + k 1e-4: the walk is chaotic, so the cases are "
+      "compared by their means). The reflex adds to each line the offline minimum pressure that keeps its muscles from being pushed shorter than "
+      "their free length at the measured joint angle. Per-run numbers: reflex_comparison.json; the figure's data (member 0): "
+      "reflex_joint_angles.csv.",
+      runs.size(), members);
   rep.facts = {{"task", fmt::format("tensioning_reflex, {} air walking runs of {:g} s (metrics after {:g} s)", runs.size(), s.walking.duration.si,
                                     s.walking.settle.si)}};
   rep.metrics = metrics;

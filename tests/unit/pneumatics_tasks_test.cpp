@@ -79,8 +79,8 @@ TEST(PneumaticScenarios, TensioningReflexOnTheSeedsRobotCutsTheBuckledTimeToo) {
 // runs from the start pose's precharge, at the robot file's collapse force, 8 s: over an ensemble
 // the reflex cuts the mean error of every RF joint and of the RF foot, as the seed has it. 16
 // members, not the shipped 8: CF's ratio is 0.996 +- 0.004 with 8, 0.993 +- 0.003 with 16. Under
-// eq. 40 (a muscle taut at any pressure) every ratio is 1; with reflex_gain 0 the buckled time
-// stays at two thirds.
+// eq. 40 (a muscle taut at any pressure) every ratio is 1. With reflex_gain 0 only the buckled
+// check fails (two thirds remain): holding the outlets shut below the minimum already cuts errors.
 TEST(PneumaticScenarios, TensioningReflexCutsEveryRFErrorOnTheSeedsRobot) {
   const auto m = run_scenario("seed_tensioning_reflex", "--set 'tensioning_reflex.collapse_scales=[1]' --set tensioning_reflex.members=16");
   EXPECT_EQ(value(m, "RF joints whose error shrinks with the reflex, collapse x1"), 5.0);
