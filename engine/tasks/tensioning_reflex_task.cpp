@@ -86,9 +86,9 @@ std::vector<pneumatics::LineSlack> leg_slack(const dsl::LoadedScenario& v, const
   return pneumatics::line_slack(pm, q, p, lines, first);
 }
 
-ReflexRun run_one(TaskContext& ctx, bool reflex, double scale, int member) {
+// plan: the scenario's gait plan, the same for every run (the variants change no gait key).
+ReflexRun run_one(TaskContext& ctx, const assemble::GaitPlan& plan, bool reflex, double scale, int member) {
   const auto v = variant(ctx.loaded, reflex, scale, member);
-  const auto plan = assemble::plan_gait(v, ctx.model);
   record::SignalRegistry registry;
   const auto& s = v.scenario;
   const int decimation = static_cast<int>(std::llround(s.gait.control_rate.si / s.gait.log_rate.si));
@@ -141,13 +141,14 @@ bool run_tensioning_reflex(TaskContext& ctx) {
   const auto& s = ctx.loaded.scenario;
   const auto& cfg = s.tensioning_reflex;
   const std::string& leg = cfg.leg;
-  const int members = cfg.members;
+  const auto members = static_cast<std::size_t>(cfg.members);
+  const auto plan = assemble::plan_gait(ctx.loaded, ctx.model);
   // runs[(scale * 2 + reflex) * members + member]
   std::vector<ReflexRun> runs;
   for (const double scale : cfg.collapse_scales)
     for (const bool reflex : {false, true})
-      for (int k = 0; k < members; ++k) {
-        runs.push_back(run_one(ctx, reflex, scale, k));
+      for (std::size_t k = 0; k < members; ++k) {
+        runs.push_back(run_one(ctx, plan, reflex, scale, static_cast<int>(k)));
         if (ctx.stop) return false;
       }
   ctx.progress.finish();
@@ -200,7 +201,7 @@ bool run_tensioning_reflex(TaskContext& ctx) {
     const double scale = cfg.collapse_scales[si];
     auto case_runs = [&](bool reflex) {
       std::vector<const ReflexRun*> v;
-      for (int k = 0; k < members; ++k) v.push_back(&runs[(si * 2 + (reflex ? 1 : 0)) * static_cast<std::size_t>(members) + static_cast<std::size_t>(k)]);
+      for (std::size_t k = 0; k < members; ++k) v.push_back(&runs[(si * 2 + (reflex ? 1 : 0)) * members + k]);
       return v;
     };
     const auto off = case_runs(false), on = case_runs(true);
@@ -220,7 +221,7 @@ bool run_tensioning_reflex(TaskContext& ctx) {
     }
     auto paired = [&](auto f) {
       std::vector<double> x;
-      for (int k = 0; k < members; ++k) x.push_back(f(*on[static_cast<std::size_t>(k)]) / f(*off[static_cast<std::size_t>(k)]));
+      for (std::size_t k = 0; k < members; ++k) x.push_back(f(*on[k]) / f(*off[k]));
       return mean_and_error(x);
     };
     auto cell = [&](const MeanAndError& m) { return members > 1 ? fmt::format("{:.3f} ± {:.3f}", m.mean, m.standard_error) : fmt::format("{:.3f}", m.mean); };
@@ -281,7 +282,7 @@ bool run_tensioning_reflex(TaskContext& ctx) {
 
   // The leg's joints at the first scale, desired and both runs of member 0 (like figures 83-86).
   const auto& a = runs[0].trace;
-  const auto& b = runs[static_cast<std::size_t>(members)].trace;
+  const auto& b = runs[members].trace;
   plot::MultiFigure fig;
   fig.title = fmt::format("{} joint angles without and with the tensioning reflex (collapse x{:g}; seed figures 83-86)", leg, runs[0].scale);
   fig.share_x = true;
